@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# forager set-up: installs the Debian packages the project needs (only those
+# missing), configures and builds, then runs the main job or every test.
+#   ./setup.sh run    set up, then the main job on built-in defaults
+#   ./setup.sh test   set up, then every test (CTest, release build)
+#   ./setup.sh        set up only
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  cmake ninja-build g++ git
+  libboost-dev libbox2d-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev
+  graphviz spin
+  crossbuild-essential-armel qemu-user
+  clang libclang-rt-14-dev
+  chromium
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = installed ] || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake --preset release >/dev/null
+cmake --build --preset release
+
+case "${1:-}" in
+  run)
+    bin=build/release/forager
+    out=build/release/out
+    mkdir -p "$out"
+    for chart in paper fixed; do
+      "$bin" summary --chart "$chart"
+      "$bin" dot --chart "$chart" -o "$out/$chart.dot"
+      dot -Tsvg "$out/$chart.dot" -o "$out/$chart.svg"
+      echo "drawing: $out/$chart.dot, $out/$chart.svg"
+      echo
+    done
+    ;;
+  test)
+    ctest --preset release
+    ;;
+  "") ;;
+  *)
+    echo "usage: ./setup.sh [run|test]" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,17 @@
+# The controller core: readings, predicates, behaviors, controller. No Boost.MSM
+# here: the controller talks to a chart through statecharts/chart.hpp.
+add_library(forager_core STATIC
+  core/readings.cpp
+  core/phase.cpp
+  core/predicates.cpp
+  core/behaviors/general.cpp
+  core/behaviors/advanced.cpp
+  core/controller.cpp)
+target_include_directories(forager_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(forager_core PRIVATE forager_warnings)
+
+add_executable(forager
+  cli/main.cpp
+  cli/atomic_file.cpp
+  cli/cmd_chart.cpp)
+target_link_libraries(forager PRIVATE forager_charts forager_core CLI11::CLI11 forager_warnings)

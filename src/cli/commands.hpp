@@ -1,0 +1,17 @@
+#pragma once
+// Each subcommand registers its options on the app and returns the exit code
+// when run: 0 success, 1 a finding (a violated check), 2 usage or input error.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace forager::cli {
+
+using Run = std::function<int()>;
+
+// A chart name option shared by the subcommands: --chart paper|fixed.
+CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
+
+Run add_dot(CLI::App& app);
+Run add_summary(CLI::App& app);
+
+} // namespace forager::cli

@@ -1,0 +1,35 @@
+// forager: check, draw and (in later subcommands) simulate the stuff-collecting
+// robot's statechart. Exit codes: 0 ok, 1 a finding, 2 usage or input error.
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"forager: the stuff-collecting robot's behavior-based design, made checkable"};
+    app.require_subcommand(1);
+    app.fallthrough(false);
+    std::vector<forager::cli::Run> commands = {
+        forager::cli::add_dot(app),
+        forager::cli::add_summary(app),
+    };
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "forager: error: " << e.what() << " (see forager --help)\n";
+        return 2;
+    }
+    try {
+        for (const auto& run : commands)
+            if (int rc = run(); rc >= 0) return rc;
+    } catch (const std::exception& e) {
+        std::cerr << "forager: error: " << e.what() << "\n";
+        return 2;
+    }
+    return 2;
+}

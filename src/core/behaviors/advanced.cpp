@@ -1,0 +1,119 @@
+#include "core/behaviors/advanced.hpp"
+
+#include "core/behaviors/basic.hpp"
+
+namespace forager::advanced {
+namespace {
+// Avoid's phases (Backoff, Turn) are shared by every advanced behavior.
+bool avoiding(Phase phase) { return phase == Phase::Backoff || phase == Phase::Turn; }
+} // namespace
+
+void Search::enter(Phase phase, Predicates p) {
+    // Which of the two avoid behaviors runs is decided by what started it.
+    if (phase == Phase::Backoff) avoiding_edge = p[Pred::edge] || !p[Pred::touch];
+    if (phase == Phase::Turn) (avoiding_edge ? avoid_edges : avoid_obstacle).begin_turn();
+}
+
+MotorCommand Search::act(Phase phase, double now_s, const Params& params) {
+    if (avoiding(phase)) return (avoiding_edge ? avoid_edges : avoid_obstacle).act(phase, params);
+    return wandering.act(now_s, params);
+}
+
+const char* Search::behavior(Phase phase) const {
+    if (avoiding(phase)) return avoiding_edge ? "Avoid Edges" : "Avoid Obstacle";
+    return "Wandering";
+}
+
+void CollectObject::enter(Phase phase, Predicates /*p*/) {
+    if (phase == Phase::Turn) avoid_obstacle.begin_turn();
+}
+
+MotorCommand CollectObject::act(Phase phase, const Readings& r, const Params& params) const {
+    switch (phase) {
+    case Phase::Grasp: return basic::grasp(params.gripper_power);
+    case Phase::Release: return basic::release(params.gripper_power);
+    case Phase::Backoff:
+    case Phase::Turn: return avoid_obstacle.act(phase, params);
+    default: return general::scan_for_hive(phase, r, params);
+    }
+}
+
+const char* CollectObject::behavior(Phase phase) const {
+    switch (phase) {
+    case Phase::Grasp: return "Grasp";
+    case Phase::Release: return "Release";
+    case Phase::Backoff:
+    case Phase::Turn: return "Avoid Obstacle";
+    default: return "Scan for Hive";
+    }
+}
+
+void ReturnToHive::enter(Phase phase, Predicates /*p*/) {
+    if (phase == Phase::Turn) avoid_obstacle.begin_turn();
+}
+
+MotorCommand ReturnToHive::act(Phase phase, const Readings& r, const Params& params) const {
+    if (phase == Phase::Rest || phase == Phase::Stopped) return general::rest();
+    if (avoiding(phase)) return avoid_obstacle.act(phase, params);
+    return general::scan_for_hive(phase, r, params);
+}
+
+const char* ReturnToHive::behavior(Phase phase) const {
+    if (phase == Phase::Rest || phase == Phase::Stopped) return "Rest";
+    if (avoiding(phase)) return "Avoid Obstacle";
+    return "Scan for Hive";
+}
+
+MotorCommand BatteryLow::act(Phase phase, const Readings& r, const Params& params) const {
+    return way_home.act(phase, r, params);
+}
+
+const char* BatteryLow::behavior(Phase phase) const {
+    return phase == Phase::Stopped ? "Battery Low" : way_home.behavior(phase);
+}
+
+Behaviors Behaviors::seeded(std::uint64_t seed) {
+    Behaviors b;
+    b.search.wandering.rng = Rng::seeded(seed, 1);
+    b.search.avoid_edges.rng = Rng::seeded(seed, 2);
+    b.search.avoid_obstacle.rng = Rng::seeded(seed, 3);
+    b.collect.avoid_obstacle.rng = Rng::seeded(seed, 4);
+    b.return_to_hive.avoid_obstacle.rng = Rng::seeded(seed, 5);
+    b.battery_low.way_home.avoid_obstacle.rng = Rng::seeded(seed, 6);
+    b.exit_home.backoff_and_turn.rng = Rng::seeded(seed, 7);
+    return b;
+}
+
+void Behaviors::enter(Mission m, Phase phase, Predicates p) {
+    switch (m) {
+    case Mission::Search: search.enter(phase, p); break;
+    case Mission::CollectObject: collect.enter(phase, p); break;
+    case Mission::ReturnToHive: return_to_hive.enter(phase, p); break;
+    case Mission::BatteryLow: battery_low.enter(phase, p); break;
+    case Mission::ExitHome: exit_home.enter(phase, p); break;
+    }
+}
+
+MotorCommand Behaviors::act(Mission m, Phase phase, const Readings& r, double now_s, const Params& params) {
+    switch (m) {
+    case Mission::Search: return search.act(phase, now_s, params);
+    case Mission::CollectObject: return collect.act(phase, r, params);
+    case Mission::ReturnToHive: return return_to_hive.act(phase, r, params);
+    case Mission::BatteryLow: return battery_low.act(phase, r, params);
+    case Mission::ExitHome: return exit_home.act(phase, params);
+    }
+    return general::rest();
+}
+
+const char* Behaviors::behavior(Mission m, Phase phase) const {
+    switch (m) {
+    case Mission::Search: return search.behavior(phase);
+    case Mission::CollectObject: return collect.behavior(phase);
+    case Mission::ReturnToHive: return return_to_hive.behavior(phase);
+    case Mission::BatteryLow: return battery_low.behavior(phase);
+    case Mission::ExitHome: return exit_home.behavior(phase);
+    }
+    return "?";
+}
+
+} // namespace forager::advanced

@@ -1,0 +1,71 @@
+#pragma once
+// Table 1, advanced level: Battery Low, Search, Collect Object, Return to Hive,
+// each composed from general and basic behaviors as section 2 lists them.
+// The chart decides which phase runs; these decide what the motors do in it.
+#include "core/behaviors/general.hpp"
+#include "core/predicates.hpp"
+
+namespace forager::advanced {
+
+// Search = Wandering + Avoid Edges + Avoid Obstacle.
+struct Search {
+    general::Wandering wandering;
+    general::Avoid avoid_edges;
+    general::Avoid avoid_obstacle;
+    bool avoiding_edge = true;
+    void enter(Phase phase, Predicates p);
+    MotorCommand act(Phase phase, double now_s, const Params& params);
+    const char* behavior(Phase phase) const;
+};
+
+// Collect Object = Grasp, then Scan for Hive (Edge Following) with Avoid
+// Obstacle on the way, then Release at the hive.
+struct CollectObject {
+    general::Avoid avoid_obstacle;
+    void enter(Phase phase, Predicates p);
+    MotorCommand act(Phase phase, const Readings& r, const Params& params) const;
+    const char* behavior(Phase phase) const;
+};
+
+// Return to Hive = Scan for Hive, Edge Following, Avoid Obstacle, then Rest.
+struct ReturnToHive {
+    general::Avoid avoid_obstacle;
+    void enter(Phase phase, Predicates p);
+    MotorCommand act(Phase phase, const Readings& r, const Params& params) const;
+    const char* behavior(Phase phase) const;
+};
+
+// Battery Low = Return to Hive's way home, then stop for good.
+struct BatteryLow {
+    ReturnToHive way_home;
+    void enter(Phase phase, Predicates p) { way_home.enter(phase, p); }
+    MotorCommand act(Phase phase, const Readings& r, const Params& params) const;
+    const char* behavior(Phase phase) const;
+};
+
+// Getting out of the home area after a release or a rest: Backoff, then Turn
+// Left or Turn Right at random (the paper's final strategy, section 4).
+struct ExitHome {
+    general::Avoid backoff_and_turn;
+    void enter(Phase phase, Predicates /*p*/) {
+        if (phase == Phase::Turn) backoff_and_turn.begin_turn();
+    }
+    MotorCommand act(Phase phase, const Params& params) const { return backoff_and_turn.act(phase, params); }
+    const char* behavior(Phase phase) const { return phase == Phase::Backoff ? "Backoff" : "Turn"; }
+};
+
+// All advanced behaviors with their own state; the chart's mission picks one.
+struct Behaviors {
+    Search search;
+    CollectObject collect;
+    ReturnToHive return_to_hive;
+    BatteryLow battery_low;
+    ExitHome exit_home;
+
+    static Behaviors seeded(std::uint64_t seed);
+    void enter(Mission m, Phase phase, Predicates p);
+    MotorCommand act(Mission m, Phase phase, const Readings& r, double now_s, const Params& params);
+    const char* behavior(Mission m, Phase phase) const;
+};
+
+} // namespace forager::advanced

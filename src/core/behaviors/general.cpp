@@ -1,0 +1,38 @@
+#include "core/behaviors/general.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/behaviors/basic.hpp"
+
+namespace forager::general {
+
+MotorCommand Wandering::act(double now_s, const Params& p) {
+    if (!drawn || now_s >= next_draw_s) {
+        left = rng.uniform(p.wander_min_power, p.wander_max_power);
+        right = rng.uniform(p.wander_min_power, p.wander_max_power);
+        next_draw_s = now_s + p.wander_period_s;
+        drawn = true;
+    }
+    return basic::forward(left, right);
+}
+
+MotorCommand edge_following(double floor_light, const Params& p) {
+    const double turn = p.edge_gain * (floor_light - p.edge_target_light);
+    const auto clamp = [](double v) { return static_cast<int>(std::lround(std::clamp(v, -100.0, 100.0))); };
+    return basic::forward(clamp(p.edge_speed + turn), clamp(p.edge_speed - turn));
+}
+
+MotorCommand rest() { return {0, 0, 0}; }
+
+MotorCommand Avoid::act(Phase phase, const Params& p) const {
+    if (phase == Phase::Backoff) return basic::backoff(p.backoff_power);
+    return turn_left ? basic::turn_left(p.turn_power) : basic::turn_right(p.turn_power);
+}
+
+MotorCommand scan_for_hive(Phase phase, const Readings& r, const Params& p) {
+    if (phase == Phase::EdgeFollow) return edge_following(r.floor_light, p);
+    return basic::forward(p.straight_power);
+}
+
+} // namespace forager::general

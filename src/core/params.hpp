@@ -1,0 +1,39 @@
+#pragma once
+// The one parameter set. Defaults marked "paper" are the paper's values;
+// the others are forager's choices where the paper gives none (docs/parameters.md).
+#include <cstdint>
+
+namespace forager {
+
+struct Params {
+    // Sensor predicates (paper, section 2).
+    double object_light_above = 50.0; // gripper light > 50: object found
+    double edge_light_below = 30.0;   // floor light < 30: edge (black line)
+    double hive_cm_below = 50.0;      // ultrasonic < 50 cm: hive
+    double battery_low_mv = 7000.0;   // voltage < 7000 mV: battery low
+
+    // Timers (paper).
+    double work_s = 300.0;   // five minutes of work ...
+    double rest_s = 120.0;   // ... then two minutes of rest
+    double backoff_s = 3.0;  // avoid: back off three seconds ...
+    double turn_s = 1.0;     // ... then turn left or right for one second
+
+    // Edge following (paper): speed 30, proportional gain 0.7 on floor light.
+    int edge_speed = 30;
+    double edge_gain = 0.7;
+    double edge_target_light = 40.0; // forager: midway between black (~5) and white (~75)
+
+    // forager's choices for what the paper leaves open.
+    double grip_s = 1.0;          // time for the gripper to close or open
+    int gripper_power = 50;       // medium motor power while closing/opening
+    int straight_power = 30;      // straight run to the line (same speed as edge following)
+    int backoff_power = 30;       // reverse power while backing off
+    int turn_power = 30;          // wheel power while turning in place
+    int wander_min_power = 20;    // wandering draws each wheel's power from
+    int wander_max_power = 50;    //   [min, max] ...
+    double wander_period_s = 1.0; //   ... and draws again after this long
+
+    std::uint64_t seed = 1; // wandering and turn-direction randomness
+};
+
+} // namespace forager

@@ -1,0 +1,31 @@
+#include "core/phase.hpp"
+
+namespace forager {
+
+const char* phase_name(Phase p) {
+    switch (p) {
+    case Phase::Wander: return "Wander";
+    case Phase::Backoff: return "Backoff";
+    case Phase::Turn: return "Turn";
+    case Phase::Grasp: return "Grasp";
+    case Phase::Straight: return "Straight";
+    case Phase::EdgeFollow: return "EdgeFollow";
+    case Phase::Release: return "Release";
+    case Phase::Rest: return "Rest";
+    case Phase::Stopped: return "Stopped";
+    }
+    return "?";
+}
+
+const char* mission_name(Mission m) {
+    switch (m) {
+    case Mission::Search: return "Search";
+    case Mission::CollectObject: return "Collect Object";
+    case Mission::ReturnToHive: return "Return to Hive";
+    case Mission::BatteryLow: return "Battery Low";
+    case Mission::ExitHome: return "Exit Home";
+    }
+    return "?";
+}
+
+} // namespace forager

@@ -1,0 +1,27 @@
+#pragma once
+// What a leaf state of the chart does, and which advanced behavior (Table 1)
+// a top-level state belongs to. The chart names these; behaviors act on them.
+#include <cstdint>
+
+namespace forager {
+
+enum class Phase : std::uint8_t {
+    Wander,     // wandering: random left/right motor power
+    Backoff,    // reverse for backoff_s
+    Turn,       // turn left or right at random for turn_s
+    Grasp,      // close the gripper for grip_s
+    Straight,   // straight run until the black line
+    EdgeFollow, // proportional line following until the hive
+    Release,    // open the gripper for grip_s
+    Rest,       // motors off for rest_s
+    Stopped,    // motors off for good (battery low, at home)
+};
+
+// The four advanced behaviors of Table 1, plus the paper's strategy for
+// getting out of the home area (section 4: back off, then turn).
+enum class Mission : std::uint8_t { Search, CollectObject, ReturnToHive, BatteryLow, ExitHome };
+
+const char* phase_name(Phase p);
+const char* mission_name(Mission m);
+
+} // namespace forager

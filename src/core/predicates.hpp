@@ -1,0 +1,60 @@
+#pragma once
+// The boolean world the chart sees. Every continuous quantity (light, distance,
+// voltage, elapsed time) becomes one of these bits outside the chart, so the
+// checker can enumerate every input combination the chart can ever receive.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/phase.hpp"
+#include "core/params.hpp"
+#include "core/readings.hpp"
+
+namespace forager {
+
+enum class Pred : std::uint8_t {
+    obj,          // gripper light > 50: object in front of the jaws
+    edge,         // floor light < 30: on the black line
+    touch,        // bumper pressed
+    hive,         // ultrasonic < 50 cm
+    batt_low,     // battery < 7000 mV (latched: never clears once seen)
+    work_over,    // 300 s of work since start or since the last rest
+    rest_over,    // resting, and 120 s of rest elapsed
+    backoff_done, // backing off, and 3 s elapsed
+    turn_done,    // turning, and 1 s elapsed
+    grip_done,    // grasping or releasing, and the gripper time elapsed
+};
+inline constexpr int kPredCount = 10;
+
+constexpr std::uint16_t bit(Pred p) { return static_cast<std::uint16_t>(1u << static_cast<unsigned>(p)); }
+const char* pred_name(Pred p);
+inline constexpr std::array<Pred, kPredCount> kAllPreds = {
+    Pred::obj,       Pred::edge,      Pred::touch,        Pred::hive,      Pred::batt_low,
+    Pred::work_over, Pred::rest_over, Pred::backoff_done, Pred::turn_done, Pred::grip_done};
+
+// A valuation of all predicates, one bit each (plain data: copy, compare, hash).
+struct Predicates {
+    std::uint16_t bits = 0;
+    constexpr bool operator[](Pred p) const { return (bits & bit(p)) != 0; }
+    constexpr Predicates& set(Pred p, bool v = true) {
+        bits = static_cast<std::uint16_t>(v ? (bits | bit(p)) : (bits & ~bit(p)));
+        return *this;
+    }
+    friend constexpr bool operator==(Predicates a, Predicates b) { return a.bits == b.bits; }
+    friend constexpr bool operator!=(Predicates a, Predicates b) { return a.bits != b.bits; }
+};
+
+// The names of the true predicates, e.g. "obj touch" ("-" when none).
+std::string to_string(Predicates p);
+
+// The controller's clocks as the predicates need them.
+struct Clocks {
+    Phase phase = Phase::Wander; // what the active leaf state is doing
+    double phase_s = 0.0;        // time since that leaf was (re-)entered
+    double work_s = 0.0;         // time since start or since the last rest ended
+    bool battery_was_low = false; // latch
+};
+
+Predicates sense(const Readings& r, const Clocks& c, const Params& p);
+
+} // namespace forager

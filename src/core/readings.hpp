@@ -1,0 +1,31 @@
+#pragma once
+// Raw sensor readings in and motor powers out: the one interface between the
+// controller and whatever robot it drives (simulated or a real EV3).
+#include <optional>
+#include <string>
+
+namespace forager {
+
+struct Readings {
+    double floor_light = 75.0;    // floor light sensor, reflect 0..100
+    double gripper_light = 10.0;  // gripper light sensor, reflect 0..100
+    double ultrasonic_cm = 255.0; // ultrasonic distance, 0..255 cm
+    bool touch = false;           // bumper touch sensor
+    double battery_mv = 8000.0;   // battery voltage
+};
+
+// Motor powers in -100..100 (EV3 duty cycle). Gripper > 0 closes, < 0 opens.
+struct MotorCommand {
+    int left = 0;
+    int right = 0;
+    int gripper = 0;
+    friend bool operator==(const MotorCommand& a, const MotorCommand& b) {
+        return a.left == b.left && a.right == b.right && a.gripper == b.gripper;
+    }
+};
+
+// A one-line description of the first invalid reading (NaN, out of range), or
+// nothing when all are valid.
+std::optional<std::string> invalid_reading(const Readings& r);
+
+} // namespace forager

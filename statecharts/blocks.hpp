@@ -1,0 +1,40 @@
+#pragma once
+// The building blocks both charts share: the leaf states (each names the
+// phase it runs) and the exit-home submachine, whose table the two charts agree on.
+#include <boost/mpl/vector.hpp>
+
+#include "statecharts/msm_rows.hpp"
+
+namespace forager::blocks {
+using namespace forager::msm_rows;
+using namespace forager::expr;
+
+struct Wander : Leaf<Phase::Wander> { static constexpr const char* name = "Wander"; };
+struct Backoff : Leaf<Phase::Backoff> { static constexpr const char* name = "Backoff"; };
+struct Turn : Leaf<Phase::Turn> { static constexpr const char* name = "Turn"; };
+struct Straight : Leaf<Phase::Straight> { static constexpr const char* name = "Straight"; };
+struct EdgeFollow : Leaf<Phase::EdgeFollow> { static constexpr const char* name = "EdgeFollow"; };
+struct Rest : Leaf<Phase::Rest> { static constexpr const char* name = "Rest"; };
+struct Stopped : Leaf<Phase::Stopped> { static constexpr const char* name = "Stopped"; };
+struct Grasp : Leaf<Phase::Grasp> {
+    static constexpr const char* name = "Grasp";
+    static constexpr Mission mission = Mission::CollectObject;
+};
+struct Release : Leaf<Phase::Release> {
+    static constexpr const char* name = "Release";
+    static constexpr Mission mission = Mission::CollectObject;
+};
+
+// Getting out of the home area (the paper's final strategy): back off, then turn.
+struct ExitHome_ : Machine<ExitHome_> {
+    static constexpr const char* name = "ExitHome";
+    static constexpr Mission mission = Mission::ExitHome;
+    using initial_state = Backoff;
+    struct transition_table : boost::mpl::vector<
+        //  source    target  guard
+        Go< Backoff,  Turn,   backoff_done >
+    > {};
+};
+using ExitHome = Sub<ExitHome_>;
+
+} // namespace forager::blocks

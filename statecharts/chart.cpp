@@ -1,0 +1,28 @@
+#include "statecharts/chart.hpp"
+
+#include <stdexcept>
+
+#include "statecharts/charts.hpp"
+
+namespace forager {
+
+int ChartGraph::find_state(std::string_view path) const {
+    for (std::size_t i = 0; i < states.size(); ++i)
+        if (states[i].path == path) return static_cast<int>(i);
+    return -1;
+}
+
+const std::vector<std::string>& chart_names() {
+    static const std::vector<std::string> names = {"paper", "fixed"};
+    return names;
+}
+
+std::unique_ptr<Chart> make_chart(std::string_view name) {
+    if (name == "paper") return make_paper_chart();
+    if (name == "fixed") return make_fixed_chart();
+    std::string known;
+    for (const auto& n : chart_names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown chart '" + std::string(name) + "' (known: " + known + ")");
+}
+
+} // namespace forager

@@ -1,0 +1,11 @@
+#pragma once
+// Factories for the two charts; each lives in its own translation unit because
+// Boost.MSM tables are expensive to compile.
+#include <memory>
+
+#include "statecharts/chart.hpp"
+
+namespace forager {
+std::unique_ptr<Chart> make_paper_chart();
+std::unique_ptr<Chart> make_fixed_chart();
+} // namespace forager

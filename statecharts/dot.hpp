@@ -1,0 +1,22 @@
+#pragma once
+// Graphviz drawing of a chart, generated from its ChartGraph: submachines as
+// clusters, each edge labelled with its guard as written in the table, and a
+// legend with every named expression (negotiator) it uses.
+#include <string>
+#include <vector>
+
+#include "statecharts/chart.hpp"
+
+namespace forager {
+
+struct DotStyle {
+    std::vector<int> highlight_rows;   // drawn in colour (a counterexample's path)
+    std::vector<int> highlight_states;
+};
+
+std::string to_dot(const ChartGraph& g, const DotStyle& style = {});
+
+// A plain-text description: the state tree, the rows and the negotiators.
+std::string summary(const ChartGraph& g);
+
+} // namespace forager

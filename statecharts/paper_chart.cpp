@@ -1,0 +1,113 @@
+// The `paper` chart: the eight negotiators exactly as section 3 writes them.
+// Where the text is ambiguous or contradicts itself, the literal reading is
+// kept (docs/paper-readings.md); the checker shows what each one causes.
+#include "statecharts/blocks.hpp"
+#include "statecharts/charts.hpp"
+#include "statecharts/msm_reflect.hpp"
+#include "statecharts/negotiators.hpp"
+
+namespace forager {
+namespace {
+using namespace forager::blocks;
+namespace N = forager::negotiators;
+template <class Neg> using R = Ref<Neg>;
+
+// Avoid Edges / Avoid Obstacle: back off 3 s, then turn left or right for 1 s.
+struct Avoid_ : Machine<Avoid_> {
+    static constexpr const char* name = "Avoid";
+    using initial_state = Backoff;
+    struct transition_table : boost::mpl::vector<
+        //  source    target  guard
+        Go< Backoff,  Turn,   backoff_done >
+    > {};
+};
+using Avoid = Sub<Avoid_>;
+
+// Search = Wandering + Avoid Edges + Avoid Obstacle (section 2).
+struct Search_ : Machine<Search_> {
+    static constexpr const char* name = "Search";
+    static constexpr Mission mission = Mission::Search;
+    using initial_state = Wander;
+    struct transition_table : boost::mpl::vector<
+        //  source   target   guard
+        Go< Wander,  Avoid,   all<R<N::N2>, any<edge, touch>> >,
+        // "suppressing": a new edge or touch restarts the avoid, even mid-backoff
+        Go< Avoid,   Avoid,   all<R<N::N2>, any<edge, touch>> >,
+        Go< Avoid,   Wander,  all<turn_done, R<N::N1>> >
+    > {};
+};
+using Search = Sub<Search_>;
+
+// Scan for Hive: straight to the black line, then edge following; Avoid
+// Obstacle on the way (Return to Hive includes it, section 2).
+struct Return_ : Machine<Return_> {
+    static constexpr const char* name = "Return";
+    static constexpr Mission mission = Mission::CollectObject; // when carrying
+    using initial_state = Straight;
+    struct transition_table : boost::mpl::vector<
+        //  source      target      guard
+        Go< Straight,   EdgeFollow, edge >,
+        Go< Straight,   Avoid,      all<touch, R<N::N7>> >,
+        Go< EdgeFollow, Avoid,      all<touch, R<N::N7>> >,
+        Go< Avoid,      Straight,   turn_done >
+    > {};
+};
+using Return = Sub<Return_>;
+
+// Night time: return home, then rest.
+struct Night_ : Machine<Night_> {
+    static constexpr const char* name = "Night";
+    static constexpr Mission mission = Mission::ReturnToHive;
+    using initial_state = Return;
+    struct transition_table : boost::mpl::vector<
+        //  source   target  guard
+        Go< Return,  Rest,   R<N::paper::N8> >
+    > {};
+};
+using Night = Sub<Night_>;
+
+struct BatteryLow_ : Machine<BatteryLow_> {
+    static constexpr const char* name = "BatteryLow";
+    static constexpr Mission mission = Mission::BatteryLow;
+    using initial_state = Return;
+    struct transition_table : boost::mpl::vector<
+        //  source   target    guard
+        Go< Return,  Stopped,  hive >
+    > {};
+};
+using BatteryLow = Sub<BatteryLow_>;
+
+struct Paper_ : Machine<Paper_> {
+    static constexpr const char* name = "paper";
+    using initial_state = Search;
+    struct transition_table : boost::mpl::vector<
+        //  source     target      guard
+        Go< Search,    Grasp,      all<obj, R<N::N3>> >,
+        Go< Search,    Night,      all<work_over, R<N::N3>> >,
+        Go< Search,    BatteryLow, all<batt_low, R<N::N3>> >,
+        Go< Grasp,     Return,     all<grip_done, R<N::paper::N5>> >,
+        Go< Grasp,     BatteryLow, all<batt_low, R<N::N3>> >,
+        Go< Return,    Release,    hive >,
+        Go< Return,    Search,     all<no<obj>, R<N::paper::N6>> >,
+        Go< Return,    BatteryLow, all<batt_low, R<N::N3>> >,
+        Go< Release,   ExitHome,   all<grip_done, R<N::N7>> >,
+        Go< Release,   Night,      all<grip_done, work_over, R<N::N3>> >,
+        Go< Release,   BatteryLow, all<batt_low, R<N::N3>> >,
+        // "or when touch sensor detects a collision ... Backoff and Turn"
+        Go< ExitHome,  ExitHome,   all<touch, R<N::N7>> >,
+        Go< ExitHome,  Search,     all<turn_done, R<N::paper::N4>> >,
+        Go< ExitHome,  BatteryLow, all<batt_low, R<N::N3>> >,
+        Go< Night,     ExitHome,   rest_over >,
+        Go< Night,     BatteryLow, all<batt_low, R<N::N3>> >
+    > {};
+};
+using Paper = Sub<Paper_>;
+
+} // namespace
+
+std::unique_ptr<Chart> make_paper_chart() {
+    static const ChartGraph graph = msm_reflect::read_graph<Paper>("paper");
+    return std::make_unique<msm_reflect::MsmChart<Paper>>(graph);
+}
+
+} // namespace forager

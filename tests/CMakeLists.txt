@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(forager_tests
+  predicates_test.cpp
+  negotiators_test.cpp
+  behaviors_test.cpp
+  chart_test.cpp
+  controller_test.cpp
+  dot_test.cpp)
+target_link_libraries(forager_tests PRIVATE forager_charts forager_core GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
+
+# The command line as a user meets it: exit codes and one-line errors.
+add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:forager>)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# forager's command line: help works, bad usage exits 2 with one line on stderr,
+# -o writes the whole file or nothing.
+set -u
+forager=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# usage ARGS...: must exit 2, print exactly one line on stderr, nothing on stdout.
+usage() {
+  "$forager" "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "forager $* exited $rc, want 2"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "forager $*: stderr is not one line: $(cat "$tmp/err")"
+  [ ! -s "$tmp/out" ] || fail "forager $*: wrote to stdout"
+  grep -q '^forager: error: ' "$tmp/err" || fail "forager $*: message does not start with 'forager: error:'"
+}
+
+"$forager" --help >"$tmp/help" || fail "--help exited non-zero"
+grep -q dot "$tmp/help" || fail "--help does not list dot"
+"$forager" dot --help >/dev/null || fail "dot --help exited non-zero"
+
+usage dot --chart nope
+grep -q "nope" "$tmp/err" || fail "unknown chart not named: $(cat "$tmp/err")"
+usage dot --frobnicate
+usage frobnicate
+usage
+usage dot --chart paper -o "$tmp/no/such/dir/x.dot"
+[ ! -e "$tmp/no" ] || fail "a failed write left something behind"
+
+"$forager" dot --chart paper -o "$tmp/p.dot" || fail "dot -o failed"
+grep -q '^digraph "paper"' "$tmp/p.dot" || fail "dot -o did not write the chart"
+ls "$tmp" | grep -q '\.tmp$' && fail "temporary file left behind"
+"$forager" summary --chart fixed | grep -q "^chart 'fixed'" || fail "summary"
+echo "cli usage: ok"

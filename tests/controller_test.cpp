@@ -1,0 +1,233 @@
+// The paper's scenarios from section 3, run through the Controller on both
+// charts. On `fixed` each goes as the paper intends; on `paper` the tests pin
+// down what the literal reading really does and the negotiator responsible.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "drive.hpp"
+
+using namespace forager;
+using forager::testing::Drive;
+using forager::testing::World;
+
+namespace {
+World field() { return World{}.white().no_object().far(); }
+
+bool contains_in_order(const std::vector<std::string>& seq, const std::vector<std::string>& want) {
+    auto it = seq.begin();
+    for (const auto& w : want) {
+        it = std::find(it, seq.end(), w);
+        if (it == seq.end()) return false;
+        ++it;
+    }
+    return true;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : " > ") + x;
+    return s;
+}
+
+// Object found -> grasp -> return -> hive -> release -> exit home -> wander.
+void collect_one(Drive& d) {
+    ASSERT_EQ(d.c.state_path(), "Search/Wander");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Grasp", field().object()));
+    d.run(0.1, field().object());
+    EXPECT_GT(d.last.gripper, 0) << "Grasp closes the gripper";
+    ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
+    EXPECT_EQ(d.last, (MotorCommand{30, 30, 0})) << "straight run to the line";
+    ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), 0.1));
+    d.run(2.0, World{}.object().far().white());
+    ASSERT_TRUE(d.until("Release", field().object().hive(), 0.1));
+    d.run(0.1, field().object().hive());
+    EXPECT_LT(d.last.gripper, 0) << "Release opens the gripper";
+    ASSERT_TRUE(d.until("ExitHome/Backoff", field().object().hive(), 2.0));
+    const double backoff = d.time_in("ExitHome/Backoff", field().hive());
+    EXPECT_NEAR(backoff, 3.0, 0.05);
+    const double turn = d.time_in("ExitHome/Turn", field());
+    EXPECT_NEAR(turn, 1.0, 0.05);
+    EXPECT_EQ(d.c.state_path(), "Search/Wander");
+    EXPECT_TRUE(contains_in_order(d.visited, {"Search/Wander", "Grasp", "Return/Straight", "Return/EdgeFollow",
+                                              "Release", "ExitHome/Backoff", "ExitHome/Turn", "Search/Wander"}))
+        << joined(d.visited);
+}
+} // namespace
+
+class BothCharts : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Charts, BothCharts, ::testing::Values("paper", "fixed"));
+
+TEST_P(BothCharts, CollectsAnObjectWhenHomeIsClear) {
+    Drive d(GetParam());
+    collect_one(d);
+}
+
+TEST_P(BothCharts, EdgeWhileWanderingAvoidsThenWanders) {
+    Drive d(GetParam());
+    d.run(1.0, field());
+    d.tick(field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Backoff");
+    EXPECT_STREQ(d.c.behavior(), "Avoid Edges");
+    EXPECT_EQ(d.c.last_negotiator(), "N2");
+    EXPECT_NEAR(d.time_in("Search/Avoid/Backoff", field()), 3.0, 0.05);
+    EXPECT_NEAR(d.time_in("Search/Avoid/Turn", field()), 1.0, 0.05);
+    EXPECT_EQ(d.c.state_path(), "Search/Wander");
+}
+
+TEST_P(BothCharts, TouchWhileWanderingAvoidsTheObstacle) {
+    Drive d(GetParam());
+    d.run(1.0, field());
+    d.tick(field().touch());
+    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Backoff");
+    EXPECT_STREQ(d.c.behavior(), "Avoid Obstacle");
+    d.run(0.1, field());
+    EXPECT_EQ(d.last, (MotorCommand{-30, -30, 0}));
+    ASSERT_TRUE(d.until("Search/Wander", field(), 4.1));
+}
+
+TEST_P(BothCharts, BatteryLowReturnsAndStopsAtHome) {
+    Drive d(GetParam());
+    d.run(2.0, field());
+    d.tick(field().battery(6900));
+    EXPECT_EQ(d.c.state_path(), "BatteryLow/Return/Straight");
+    ASSERT_TRUE(d.until("BatteryLow/Return/EdgeFollow", field().line().battery(6950), 0.1));
+    ASSERT_TRUE(d.until("BatteryLow/Stopped", field().hive().battery(6950), 0.1));
+    // The voltage recovers once the motors stop; battery low is latched.
+    d.run(30.0, field().hive().battery(7400));
+    EXPECT_EQ(d.c.state_path(), "BatteryLow/Stopped");
+    EXPECT_EQ(d.last, (MotorCommand{0, 0, 0}));
+}
+
+TEST_P(BothCharts, SameSeedSameCommandsOtherSeedOthers) {
+    Params a, b;
+    b.seed = 99;
+    Drive d1(GetParam(), a), d2(GetParam(), a), d3(GetParam(), b);
+    bool differs = false;
+    for (int i = 0; i < 2000; ++i) {
+        const World w = (i % 400 == 200) ? field().line() : field();
+        d1.tick(w);
+        d2.tick(w);
+        d3.tick(w);
+        ASSERT_EQ(d1.last, d2.last) << "tick " << i;
+        ASSERT_EQ(d1.c.state_path(), d2.c.state_path());
+        differs = differs || !(d1.last == d3.last);
+    }
+    EXPECT_TRUE(differs);
+}
+
+TEST_P(BothCharts, NanReadingIsRefusedByName) {
+    Drive d(GetParam());
+    World w = field();
+    w.r.floor_light = std::nan("");
+    try {
+        d.tick(w);
+        FAIL() << "a NaN reading must be refused";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("floor_light"), std::string::npos) << e.what();
+    }
+}
+
+// --- fixed: the paper's intent ---
+
+TEST(FixedChart, WorkOverReturnsRestsTwoMinutesThenWandersAgain) {
+    Drive d("fixed");
+    ASSERT_TRUE(d.until("Night/Return/Straight", field(), 301));
+    EXPECT_NEAR(d.t, 300.0, 0.05);
+    EXPECT_EQ(d.c.last_negotiator(), "N3");
+    ASSERT_TRUE(d.until("Night/Return/EdgeFollow", field().line(), 0.1));
+    d.run(3.0, field().line());
+    EXPECT_EQ(d.c.state_path(), "Night/Return/EdgeFollow") << "no rest away from home";
+    ASSERT_TRUE(d.until("Night/Rest", field().hive(), 0.1));
+    EXPECT_NEAR(d.time_in("Night/Rest", field().hive()), 120.0, 0.05);
+    EXPECT_EQ(d.c.state_path(), "ExitHome/Backoff");
+    ASSERT_TRUE(d.until("Search/Wander", field(), 4.1));
+    // A fresh five minutes of work.
+    const double back_at_work = d.t;
+    ASSERT_TRUE(d.until("Night/Return/Straight", field(), 301));
+    EXPECT_NEAR(d.t - back_at_work, 300.0 - 4.0, 0.1);
+}
+
+TEST(FixedChart, LeavesACrowdedHomeArea) {
+    Drive d("fixed");
+    collect_one(d);
+    // Second delivery: the home area is full and its objects press the bumper.
+    ASSERT_TRUE(d.until("Grasp", field().object()));
+    ASSERT_TRUE(d.until("Return/Straight", field().object()));
+    ASSERT_TRUE(d.until("Release", field().object().hive().touch()));
+    ASSERT_TRUE(d.until("Search/Wander", field().object().hive().touch(), 6.0))
+        << "stuck at " << d.c.state_path();
+    d.run(5.0, field().object().hive().touch());
+    EXPECT_EQ(d.c.state_path(), "Search/Wander") << "delivered objects are neither obstacle nor new stuff";
+}
+
+TEST(FixedChart, EdgeDuringBackoffEndsTheBackoff) {
+    Drive d("fixed");
+    d.run(1.0, field());
+    d.tick(field().touch());
+    d.run(1.0, field());
+    d.tick(field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Turn");
+}
+
+// --- paper: what the literal reading does ---
+
+TEST(PaperChart, CrowdedHomeAreaTrapsTheRobotInExitHome) {
+    // The paper's first failure: "the touch sensor is pressed by the existing
+    // stuff object so that the mobile robot runs the Avoid Obstacle behavior".
+    Drive d("paper");
+    ASSERT_TRUE(d.until("Release", field().object().hive()));
+    ASSERT_TRUE(d.until("ExitHome/Backoff", field().object().hive().touch(), 2.0));
+    d.run(60.0, field().object().hive().touch());
+    EXPECT_EQ(d.c.state_path(), "ExitHome/Backoff") << "N7 restarts the backoff on every touch";
+    EXPECT_EQ(d.c.last_negotiator(), "N7");
+    EXPECT_EQ(d.last, (MotorCommand{-30, -30, 0}));
+}
+
+TEST(PaperChart, EdgeDuringBackoffRestartsTheBackoff) {
+    // The paper's second failure: an obstacle near the line; backing off from
+    // it the robot meets the edge and backs off again, out of the area.
+    Drive d("paper");
+    d.run(1.0, field());
+    d.tick(field().touch());
+    d.run(2.0, field());
+    d.run(0.5, field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Backoff");
+    EXPECT_EQ(d.c.last_negotiator(), "N2");
+    const double more = d.time_in("Search/Avoid/Backoff", field());
+    EXPECT_NEAR(more, 3.0, 0.05) << "a full new backoff after 2.5 s of backing off";
+}
+
+TEST(PaperChart, N8RestsWhereverTheHiveIsNotSeen) {
+    Drive d("paper");
+    ASSERT_TRUE(d.until("Night/Return/Straight", field(), 301));
+    d.tick(field());
+    EXPECT_EQ(d.c.state_path(), "Night/Rest") << "literal N8: rest when the hive is NOT detected";
+    EXPECT_EQ(d.c.last_negotiator(), "N8");
+}
+
+TEST(PaperChart, TouchAtHomeWhileWanderingIsAvoidedAsAnObstacle) {
+    Drive d("paper");
+    d.run(1.0, field());
+    d.tick(field().hive().touch());
+    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Backoff");
+    EXPECT_STREQ(d.c.behavior(), "Avoid Obstacle");
+}
+
+TEST(PaperChart, N5LeavesTheRobotInGraspWhenTheObjectSlipsAfterWork) {
+    // Literal N5 ("work time is not over") is false when work is over and the
+    // object is not seen, so Grasp has no way out.
+    Drive d("paper");
+    d.run(299.0, field());
+    ASSERT_TRUE(d.until("Grasp", field().object()));
+    d.run(60.0, field());
+    EXPECT_EQ(d.c.state_path(), "Grasp");
+    Drive f("fixed");
+    f.run(299.0, field());
+    ASSERT_TRUE(f.until("Grasp", field().object()));
+    f.run(2.0, field());
+    EXPECT_NE(f.c.state_path(), "Grasp");
+}

@@ -1,0 +1,65 @@
+#pragma once
+// Drives a Controller at 50 Hz through scripted readings and records the
+// leaf states it visits, so chart scenarios read like the paper's sentences.
+#include <string>
+#include <vector>
+
+#include "core/controller.hpp"
+#include "statecharts/chart.hpp"
+
+namespace forager::testing {
+
+// The world as the robot's sensors see it.
+struct World {
+    Readings r;
+    World& white() { r.floor_light = 75; return *this; }
+    World& line() { r.floor_light = 8; return *this; }
+    World& object() { r.gripper_light = 80; return *this; }
+    World& no_object() { r.gripper_light = 10; return *this; }
+    World& hive() { r.ultrasonic_cm = 30; return *this; }
+    World& far() { r.ultrasonic_cm = 200; return *this; }
+    World& touch(bool t = true) { r.touch = t; return *this; }
+    World& battery(double mv) { r.battery_mv = mv; return *this; }
+};
+
+struct Drive {
+    explicit Drive(const std::string& chart, Params p = {}) : c(make_chart(chart), p) {}
+    Controller c;
+    double t = 0.0;
+    double dt = 0.02;
+    MotorCommand last{};
+    std::vector<std::string> visited; // leaf paths, consecutive duplicates merged
+    std::vector<std::string> fired;   // negotiator (or guard) of every fired row
+
+    void tick(const World& w) {
+        const int before = c.last_row();
+        const std::string before_path = c.state_path();
+        last = c.tick(w.r, t);
+        t += dt;
+        if (c.last_row() != before || c.state_path() != before_path) {
+            const auto& row = c.chart().graph().rows[static_cast<std::size_t>(c.last_row())];
+            fired.push_back(row.negotiator.empty() ? row.guard : row.negotiator);
+        }
+        if (visited.empty() || visited.back() != c.state_path()) visited.push_back(c.state_path());
+    }
+    void run(double seconds, const World& w) {
+        const int n = static_cast<int>(seconds / dt + 0.5);
+        for (int i = 0; i < n; ++i) tick(w);
+    }
+    // Ticks until the leaf path is `path`; false if it is not reached in max_s.
+    bool until(const std::string& path, const World& w, double max_s = 600) {
+        for (double waited = 0; waited <= max_s; waited += dt) {
+            if (c.state_path() == path) return true;
+            tick(w);
+        }
+        return c.state_path() == path;
+    }
+    // Time spent in `path` starting now (ticks until it is left).
+    double time_in(const std::string& path, const World& w, double max_s = 600) {
+        const double start = t;
+        while (c.state_path() == path && t - start < max_s) tick(w);
+        return t - start;
+    }
+};
+
+} // namespace forager::testing
