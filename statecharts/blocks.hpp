@@ -25,16 +25,18 @@ struct Release : Leaf<Phase::Release> {
     static constexpr Mission mission = Mission::CollectObject;
 };
 
-// Getting out of the home area (the paper's final strategy): back off, then turn.
-struct ExitHome_ : Machine<ExitHome_> {
+// Getting out of the home area (the paper's final strategy): back off, then
+// turn. `Extra...` are conjuncts a chart adds to the inner row (fixed: battery
+// low goes home at once, before the submachine's own step).
+template <class... Extra>
+struct ExitHome_ : Machine<ExitHome_<Extra...>> {
     static constexpr const char* name = "ExitHome";
     static constexpr Mission mission = Mission::ExitHome;
     using initial_state = Backoff;
     struct transition_table : boost::mpl::vector<
         //  source    target  guard
-        Go< Backoff,  Turn,   backoff_done >
+        Go< Backoff,  Turn,   all<backoff_done, Extra...> >
     > {};
 };
-using ExitHome = Sub<ExitHome_>;
 
 } // namespace forager::blocks

@@ -25,6 +25,7 @@ struct StateInfo {
     std::vector<int> children; // composite: child index by MSM state id
     Phase phase = Phase::Wander;              // leaf: what it does
     Mission mission = Mission::Search;        // the advanced behavior it belongs to
+    bool heads_home = false;                  // a way home (Scan for Hive): Return
 };
 
 struct RowInfo {

@@ -14,17 +14,21 @@ template <class Neg> using R = Ref<Neg>;
 // Delivered objects press the bumper at home: there a touch is not the obstacle.
 using obstacle = all<touch, no<hive>>;
 
-struct Avoid_ : Machine<Avoid_> {
+// `Extra...`: conjuncts added while searching (battery low leaves at once).
+template <class... Extra>
+struct Avoid_ : Machine<Avoid_<Extra...>> {
     static constexpr const char* name = "Avoid";
     using initial_state = Backoff;
     struct transition_table : boost::mpl::vector<
         //  source    target   guard
         // an edge behind the robot ends the backoff instead of restarting it
-        Go< Backoff,  Turn,    any<backoff_done, edge> >,
-        Go< Turn,     Backoff, obstacle >
+        Go< Backoff,  Turn,    all<any<backoff_done, edge>, Extra...> >,
+        Go< Turn,     Backoff, all<obstacle, Extra...> >
     > {};
 };
-using Avoid = Sub<Avoid_>;
+using Avoid = Sub<Avoid_<no<batt_low>>>; // while searching
+using ReturnAvoid = Sub<Avoid_<>>;       // on the way home
+using ExitHome = Sub<ExitHome_<no<batt_low>>>;
 
 struct Search_ : Machine<Search_> {
     static constexpr const char* name = "Search";
@@ -32,8 +36,8 @@ struct Search_ : Machine<Search_> {
     using initial_state = Wander;
     struct transition_table : boost::mpl::vector<
         //  source   target   guard
-        Go< Wander,  Avoid,   all<R<N::N2>, any<edge, obstacle>> >,
-        Go< Avoid,   Wander,  turn_done >
+        Go< Wander,  Avoid,   all<R<N::N2>, any<edge, obstacle>, no<batt_low>> >,
+        Go< Avoid,   Wander,  all<turn_done, no<batt_low>> >
     > {};
 };
 using Search = Sub<Search_>;
@@ -41,13 +45,14 @@ using Search = Sub<Search_>;
 struct Return_ : Machine<Return_> {
     static constexpr const char* name = "Return";
     static constexpr Mission mission = Mission::CollectObject; // when carrying
+    static constexpr bool heads_home = true;
     using initial_state = Straight;
     struct transition_table : boost::mpl::vector<
         //  source      target      guard
         Go< Straight,   EdgeFollow, edge >,
-        Go< Straight,   Avoid,      all<obstacle, R<N::N7>> >,
-        Go< EdgeFollow, Avoid,      all<obstacle, R<N::N7>> >,
-        Go< Avoid,      Straight,   turn_done >
+        Go< Straight,   ReturnAvoid, all<obstacle, R<N::N7>> >,
+        Go< EdgeFollow, ReturnAvoid, all<obstacle, R<N::N7>> >,
+        Go< ReturnAvoid, Straight,  turn_done >
     > {};
 };
 using Return = Sub<Return_>;
@@ -58,7 +63,7 @@ struct Night_ : Machine<Night_> {
     using initial_state = Return;
     struct transition_table : boost::mpl::vector<
         //  source   target  guard
-        Go< Return,  Rest,   R<N::fixed::N8> >
+        Go< Return,  Rest,   all<R<N::fixed::N8>, no<batt_low>> >
     > {};
 };
 using Night = Sub<Night_>;
@@ -84,10 +89,12 @@ struct Fixed_ : Machine<Fixed_> {
         Go< Search,    Night,      all<work_over, R<N::N3>, no<batt_low>> >,
         Go< Search,    BatteryLow, all<batt_low, R<N::N3>> >,
         Go< Grasp,     Return,     all<grip_done, obj, R<N::fixed::N5>, no<batt_low>> >,
-        Go< Grasp,     Search,     all<grip_done, no<obj>, no<batt_low>> >,
+        // closed on nothing: open the gripper again, back away, search on
+        Go< Grasp,     Release,    all<grip_done, no<obj>, no<batt_low>> >,
         Go< Grasp,     BatteryLow, all<batt_low, R<N::N3>> >,
         Go< Return,    Release,    all<hive, no<batt_low>> >,
-        Go< Return,    Search,     all<no<hive>, R<N::fixed::N6>> >,
+        // object lost on the way: open the (empty) gripper before searching on
+        Go< Return,    Release,    all<no<hive>, R<N::fixed::N6>> >,
         Go< Return,    BatteryLow, all<batt_low, R<N::N3>> >,
         Go< Release,   ExitHome,   all<grip_done, R<N::fixed::N7>, no<batt_low>> >,
         Go< Release,   Night,      all<grip_done, work_over, R<N::N3>, no<batt_low>> >,

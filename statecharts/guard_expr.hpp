@@ -58,7 +58,7 @@ void print_joined(std::string& out, const char* op, int prec, int ctx, Style sty
 
 template <class... E>
 struct All {
-    static_assert(sizeof...(E) >= 2, "All needs two or more terms");
+    static_assert(sizeof...(E) >= 1, "All needs a term");
     static constexpr std::uint16_t support = (E::support | ...);
     static constexpr bool eval(Predicates v) { return (E::eval(v) && ...); }
     static void print(std::string& out, int ctx, Style style) {
@@ -69,7 +69,7 @@ struct All {
 
 template <class... E>
 struct Any {
-    static_assert(sizeof...(E) >= 2, "Any needs two or more terms");
+    static_assert(sizeof...(E) >= 1, "Any needs a term");
     static constexpr std::uint16_t support = (E::support | ...);
     static constexpr bool eval(Predicates v) { return (E::eval(v) || ...); }
     static void print(std::string& out, int ctx, Style style) {

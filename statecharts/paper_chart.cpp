@@ -22,6 +22,7 @@ struct Avoid_ : Machine<Avoid_> {
     > {};
 };
 using Avoid = Sub<Avoid_>;
+using ExitHome = Sub<ExitHome_<>>;
 
 // Search = Wandering + Avoid Edges + Avoid Obstacle (section 2).
 struct Search_ : Machine<Search_> {
@@ -43,6 +44,7 @@ using Search = Sub<Search_>;
 struct Return_ : Machine<Return_> {
     static constexpr const char* name = "Return";
     static constexpr Mission mission = Mission::CollectObject; // when carrying
+    static constexpr bool heads_home = true;
     using initial_state = Straight;
     struct transition_table : boost::mpl::vector<
         //  source      target      guard
@@ -97,7 +99,8 @@ struct Paper_ : Machine<Paper_> {
         Go< ExitHome,  ExitHome,   all<touch, R<N::N7>> >,
         Go< ExitHome,  Search,     all<turn_done, R<N::paper::N4>> >,
         Go< ExitHome,  BatteryLow, all<batt_low, R<N::N3>> >,
-        Go< Night,     ExitHome,   rest_over >,
+        // after the rest, wander again (N4); the exit strategy is the paper's for deliveries only
+        Go< Night,     Search,     all<rest_over, R<N::paper::N4>> >,
         Go< Night,     BatteryLow, all<batt_low, R<N::N3>> >
     > {};
 };
