@@ -16,6 +16,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(statecharts)
+add_subdirectory(verify)
 
 include(CTest)
 if(BUILD_TESTING)

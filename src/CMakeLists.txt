@@ -13,5 +13,6 @@ target_link_libraries(forager_core PRIVATE forager_warnings)
 add_executable(forager
   cli/main.cpp
   cli/atomic_file.cpp
-  cli/cmd_chart.cpp)
-target_link_libraries(forager PRIVATE forager_charts forager_core CLI11::CLI11 forager_warnings)
+  cli/cmd_chart.cpp
+  cli/cmd_check.cpp)
+target_link_libraries(forager PRIVATE forager_verify forager_charts forager_core CLI11::CLI11 forager_warnings)

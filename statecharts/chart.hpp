@@ -23,6 +23,7 @@ struct StateInfo {
     bool composite = false;    // has its own transition table (a submachine)
     int initial_child = -1;    // composite: where entering it starts
     std::vector<int> children; // composite: child index by MSM state id
+    std::vector<int> rows;     // composite: its table, as indices into ChartGraph::rows
     Phase phase = Phase::Wander;              // leaf: what it does
     Mission mission = Mission::Search;        // the advanced behavior it belongs to
     bool heads_home = false;                  // a way home (Scan for Hive): Return
@@ -76,6 +77,9 @@ public:
     virtual ~Chart() = default;
     virtual const ChartGraph& graph() const = 0;
     virtual std::unique_ptr<Chart> clone() const = 0;
+    // Becomes a copy of `other`, which must be the same chart (no allocation:
+    // the checker's inner loop).
+    virtual void copy_from(const Chart& other) = 0;
     // Back to the initial configuration.
     virtual void restart() = 0;
     // Feeds one valuation of the predicates (one control tick). Returns the

@@ -23,7 +23,9 @@ struct Avoid_ : Machine<Avoid_<Extra...>> {
         //  source    target   guard
         // an edge behind the robot ends the backoff instead of restarting it
         Go< Backoff,  Turn,    all<any<backoff_done, edge>, Extra...> >,
-        Go< Turn,     Backoff, all<obstacle, Extra...> >
+        // ... and an obstacle met while turning on the edge does not send it back
+        // over the line: the turn goes on (without this the two rows ping-pong)
+        Go< Turn,     Backoff, all<obstacle, no<edge>, Extra...> >
     > {};
 };
 using Avoid = Sub<Avoid_<no<batt_low>>>; // while searching
@@ -49,7 +51,7 @@ struct Return_ : Machine<Return_> {
     using initial_state = Straight;
     struct transition_table : boost::mpl::vector<
         //  source      target      guard
-        Go< Straight,   EdgeFollow, edge >,
+        Go< Straight,   EdgeFollow, all<edge, no<obstacle>> >,
         Go< Straight,   ReturnAvoid, all<obstacle, R<N::N7>> >,
         Go< EdgeFollow, ReturnAvoid, all<obstacle, R<N::N7>> >,
         Go< ReturnAvoid, Straight,  turn_done >

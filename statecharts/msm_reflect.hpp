@@ -97,7 +97,8 @@ void read_machine(ChartGraph& g, int self) {
         row.guard_expanded = expr::to_string<E>(expr::Style::expanded);
         row.support = E::support;
         row.eval = &E::eval;
-        msm_rows::row_id<M, typename R::Source, typename R::Target, E> = static_cast<int>(g.rows.size());
+        msm_rows::row_position<M, typename R::Source, typename R::Target, E> = row.position;
+        g.states[static_cast<std::size_t>(self)].rows.push_back(static_cast<int>(g.rows.size()));
         g.rows.push_back(row);
         add_named<E>(g);
     });
@@ -116,16 +117,24 @@ ChartGraph read_graph(const char* name) {
     return g;
 }
 
+// Fills the active path; if `fired` names a row, returns its index in g.rows.
 template <class M>
-void read_active(const M& m, const ChartGraph& g, int self, ActivePath& out) {
+int read_active(const M& m, const ChartGraph& g, int self, ActivePath& out, const msm_rows::FiredRow& fired) {
+    int row = -1;
+    if (fired.machine == static_cast<const void*>(&m))
+        row = g.states[static_cast<std::size_t>(self)].rows[static_cast<std::size_t>(fired.position)];
     const int id = m.current_state()[0];
     const int idx = g.states[static_cast<std::size_t>(self)].children[static_cast<std::size_t>(id)];
     out.state[static_cast<std::size_t>(out.depth++)] = static_cast<std::int16_t>(idx);
     mpl::for_each<state_set<M>, boost::add_pointer<mpl::_1>>([&](auto* p) {
         using S = std::remove_pointer_t<decltype(p)>;
         if constexpr (is_composite<S>)
-            if (state_id<M, S> == id) read_active(m.template get_state<const S&>(), g, idx, out);
+            if (state_id<M, S> == id) {
+                const int inner = read_active(m.template get_state<const S&>(), g, idx, out, fired);
+                if (inner >= 0) row = inner;
+            }
     });
+    return row;
 }
 
 // A compiled chart behind the Chart interface.
@@ -135,18 +144,24 @@ public:
     explicit MsmChart(const ChartGraph& g) : graph_(&g) { machine_.start(); }
     const ChartGraph& graph() const override { return *graph_; }
     std::unique_ptr<Chart> clone() const override { return std::make_unique<MsmChart>(*this); }
+    void copy_from(const Chart& other) override {
+        machine_ = static_cast<const MsmChart&>(other).machine_;
+    }
     void restart() override {
         machine_ = Top();
         machine_.start();
     }
     int step(Predicates p) override {
-        int fired = -1;
+        msm_rows::FiredRow fired;
         machine_.process_event(msm_rows::Tick{p, &fired});
-        return fired;
+        if (fired.machine == nullptr) return -1;
+        // The machine that fired is still active: find it on the active path.
+        ActivePath a;
+        return read_active(machine_, *graph_, 0, a, fired);
     }
     ActivePath active() const override {
         ActivePath a;
-        read_active(machine_, *graph_, 0, a);
+        read_active(machine_, *graph_, 0, a, msm_rows::FiredRow{});
         return a;
     }
 

@@ -18,9 +18,17 @@
 
 namespace forager::msm_rows {
 
+// Which row fired: the machine object whose table holds it (a submachine type
+// can be used in several places, so the type alone does not say which) and
+// the row's position in that table.
+struct FiredRow {
+    const void* machine = nullptr;
+    int position = -1;
+};
+
 struct Tick {
     Predicates p;
-    int* fired; // where the row that fires writes its index
+    FiredRow* fired;
 };
 
 template <class E>
@@ -32,16 +40,17 @@ struct If {
     }
 };
 
-// Index in ChartGraph::rows of the row (machine Fsm, S -> T, guard E); set once
-// when the chart's graph is read off its table.
+// Position of the row (S -> T, guard E) in the table of machine type Fsm; set
+// when the chart's graph is read off the table.
 template <class Fsm, class S, class T, class E>
-inline int row_id = -1;
+inline int row_position = -1;
 
 template <class E>
 struct Fired {
     template <class Evt, class Fsm, class S, class T>
-    void operator()(const Evt& e, Fsm& /*fsm*/, S& /*src*/, T& /*tgt*/) const {
-        *e.fired = row_id<Fsm, std::decay_t<S>, std::decay_t<T>, E>;
+    void operator()(const Evt& e, Fsm& fsm, S& /*src*/, T& /*tgt*/) const {
+        e.fired->machine = &fsm;
+        e.fired->position = row_position<Fsm, std::decay_t<S>, std::decay_t<T>, E>;
     }
 };
 

@@ -111,3 +111,20 @@ TEST(AdvancedBehaviors, CollectReturnAndBatteryLowComposeGeneralOnes) {
     EXPECT_STREQ(b.behavior(Mission::BatteryLow, Phase::Stopped), "Battery Low");
     EXPECT_EQ(b.act(Mission::ExitHome, Phase::Backoff, r, 0, p), basic::backoff(p.backoff_power));
 }
+
+TEST(AdvancedBehaviors, WheelsTurnExactlyInTheDrivingPhases) {
+    Params p;
+    Readings r;
+    r.floor_light = 75;
+    advanced::Behaviors b = advanced::Behaviors::seeded(1);
+    const std::pair<Mission, Phase> cases[] = {
+        {Mission::Search, Phase::Wander},          {Mission::Search, Phase::Backoff},
+        {Mission::Search, Phase::Turn},            {Mission::CollectObject, Phase::Grasp},
+        {Mission::CollectObject, Phase::Straight}, {Mission::CollectObject, Phase::EdgeFollow},
+        {Mission::CollectObject, Phase::Release},  {Mission::ReturnToHive, Phase::Rest},
+        {Mission::BatteryLow, Phase::Stopped},     {Mission::ExitHome, Phase::Turn}};
+    for (auto [m, ph] : cases) {
+        const MotorCommand c = b.act(m, ph, r, 0, p);
+        EXPECT_EQ(c.left != 0 || c.right != 0, wheels_turn(ph)) << phase_name(ph);
+    }
+}

@@ -13,5 +13,6 @@ CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
 
 Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);
+Run add_check(CLI::App& app);
 
 } // namespace forager::cli

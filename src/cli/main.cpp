@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     std::vector<forager::cli::Run> commands = {
         forager::cli::add_dot(app),
         forager::cli::add_summary(app),
+        forager::cli::add_check(app),
     };
     try {
         app.parse(argc, argv);

@@ -17,6 +17,21 @@ const char* phase_name(Phase p) {
     return "?";
 }
 
+bool wheels_turn(Phase p) {
+    switch (p) {
+    case Phase::Wander:
+    case Phase::Backoff:
+    case Phase::Turn:
+    case Phase::Straight:
+    case Phase::EdgeFollow: return true;
+    case Phase::Grasp:
+    case Phase::Release:
+    case Phase::Rest:
+    case Phase::Stopped: return false;
+    }
+    return false;
+}
+
 const char* mission_name(Mission m) {
     switch (m) {
     case Mission::Search: return "Search";

@@ -22,6 +22,8 @@ enum class Phase : std::uint8_t {
 enum class Mission : std::uint8_t { Search, CollectObject, ReturnToHive, BatteryLow, ExitHome };
 
 const char* phase_name(Phase p);
+// Whether the wheels turn in this phase (Grasp, Release, Rest, Stopped hold them).
+bool wheels_turn(Phase p);
 const char* mission_name(Mission m);
 
 } // namespace forager

@@ -1,0 +1,11 @@
+# The checker: explores a compiled chart and checks it; exports Promela.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(forager_verify STATIC
+  model.cpp
+  explore.cpp
+  trace.cpp
+  checks.cpp
+  report.cpp
+  promela.cpp)
+target_include_directories(forager_verify PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(forager_verify PUBLIC forager_charts nlohmann_json::nlohmann_json PRIVATE forager_warnings)

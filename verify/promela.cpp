@@ -1,0 +1,246 @@
+#include "verify/promela.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <regex>
+#include <sstream>
+
+#include "verify/model.hpp"
+
+namespace forager::verify {
+namespace {
+
+std::string m(int c) { return "m" + std::to_string(c); }
+std::string num(int v) { return std::to_string(v); }
+
+// "(x == 3 || x == 9)" over the states satisfying `pick`, or "false".
+std::string set_macro(const ChartGraph& g, const std::function<bool(const StateInfo&)>& pick) {
+    std::string s;
+    for (std::size_t i = 1; i < g.states.size(); ++i)
+        if (!g.states[i].composite && pick(g.states[i])) s += (s.empty() ? "" : " || ") + std::string("x == ") + num(static_cast<int>(i));
+    return s.empty() ? "false" : "(" + s + ")";
+}
+
+struct Writer {
+    const ChartGraph& g;
+    std::ostringstream o;
+
+    const StateInfo& st(int i) const { return g.states[static_cast<std::size_t>(i)]; }
+
+    void enter_inline(int c) {
+        o << "inline enter" << c << "() {\n  " << m(c) << " = " << st(c).initial_child << ";\n";
+        if (st(st(c).initial_child).composite) o << "  enter" << st(c).initial_child << "();\n";
+        o << "}\n";
+    }
+
+    // MSM: the active submachine sees the tick first; only if no row fired
+    // inside it are this table's rows tried, the last row of a source first.
+    void step_inline(int c) {
+        const auto& s = st(c);
+        o << "inline step" << c << "() {\n";
+        bool any_child = false;
+        for (int k : s.children) any_child = any_child || st(k).composite;
+        if (any_child) {
+            o << "  if\n";
+            for (int k : s.children)
+                if (st(k).composite) o << "  :: " << m(c) << " == " << k << " -> step" << k << "()\n";
+            o << "  :: else -> skip\n  fi;\n";
+        }
+        o << "  if\n  :: fired < 0 ->\n    if\n";
+        for (int src : s.children) {
+            std::vector<int> rows;
+            for (int r : s.rows)
+                if (g.rows[static_cast<std::size_t>(r)].source == src) rows.push_back(r);
+            if (rows.empty()) continue;
+            std::reverse(rows.begin(), rows.end());
+            o << "    :: " << m(c) << " == " << src << " ->\n";
+            std::string indent = "      ";
+            for (int r : rows) {
+                const auto& row = g.rows[static_cast<std::size_t>(r)];
+                o << indent << "if\n" << indent << ":: (" << row.guard << ") -> fired = " << r << "; " << m(c) << " = "
+                  << row.target << (st(row.target).composite ? "; enter" + num(row.target) + "()" : "") << "\n"
+                  << indent << ":: else ->\n";
+                indent += "  ";
+            }
+            o << indent << "skip\n";
+            for (std::size_t i = rows.size(); i-- > 0;) o << std::string(6 + 2 * i, ' ') << "fi\n";
+        }
+        o << "    :: else -> skip\n    fi\n  :: else -> skip\n  fi\n}\n";
+    }
+
+    void leaf_of(int c, const std::string& indent) {
+        o << indent << "if\n";
+        for (int k : st(c).children) {
+            o << indent << ":: " << m(c) << " == " << k << " ->";
+            if (st(k).composite) {
+                o << "\n";
+                leaf_of(k, indent + "  ");
+            } else {
+                o << " leaf = " << k << "\n";
+            }
+        }
+        o << indent << "fi\n";
+    }
+
+    std::string active(int c) const { // the composite c is active
+        std::string s;
+        for (int a = c; a > 0; a = st(a).parent) s += (s.empty() ? "" : " && ") + m(st(a).parent) + " == " + num(a);
+        return s.empty() ? "true" : s;
+    }
+};
+
+} // namespace
+
+std::string promela_switch(const std::string& check_name) {
+    std::string s = "CHECK_";
+    for (char ch : check_name) s += ch == '.' || ch == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return s;
+}
+
+std::string to_promela(const ChartGraph& g) {
+    Writer w{g, {}};
+    auto& o = w.o;
+    o << "/* forager: chart '" << g.name << "' as Promela, generated from its Boost.MSM transition table.\n"
+      << "   States are numbered as in `forager summary`; rows as in the table (see verify/promela.hpp). */\n\n";
+    o << "/* inputs: the predicate valuation of one tick */\n";
+    for (Pred p : kAllPreds) o << "bool " << pred_name(p) << ";\n";
+    o << "\n/* what the environment remembers (verify/model.hpp) */\n"
+      << "bool e_batt, e_work, e_reset = true, e_fresh = true, e_elapsed, e_holding;\n"
+      << "/* livelock: from some tick on the world is frozen */\n"
+      << "bool frozen, f_obj, f_edge, f_touch, f_hive;\n"
+      << "/* the active child of each composite; the active leaf before and after a tick */\n";
+    for (std::size_t c = 0; c < g.states.size(); ++c)
+        if (g.states[c].composite) o << "byte " << m(static_cast<int>(c)) << ";\n";
+    o << "byte leaf, before;\nshort fired;\n"
+      << "/* what the last tick did, for the ltl formulas */\n"
+      << "bool s_fair, s_time, s_hive_line, homing, dl_hold, l1_hold, l2_hold, fair_tick;\nbyte fc;\n\n";
+
+    o << "/* named guards */\n";
+    for (const auto& n : g.named) o << "#define " << n.name << " (" << n.expr << ")\n";
+    o << "\n/* leaves by phase, ways home, and the progress rows */\n";
+    for (Phase ph : {Phase::Wander, Phase::Backoff, Phase::Turn, Phase::Grasp, Phase::Straight, Phase::EdgeFollow,
+                     Phase::Release, Phase::Rest, Phase::Stopped}) {
+        std::string name = phase_name(ph);
+        std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+        o << "#define IS_" << name << "(x) " << set_macro(g, [ph](const StateInfo& s) { return s.phase == ph; }) << "\n";
+    }
+    o << "#define STILL(x) " << set_macro(g, [](const StateInfo& s) { return !wheels_turn(s.phase); }) << "\n";
+    const ChartFacts facts(g);
+    o << "#define HOMING(x) "
+      << set_macro(g, [&](const StateInfo& s) { return facts.heads_home[static_cast<std::size_t>(g.find_state(s.path))]; }) << "\n";
+    o << "#define BATTERY_LOW(x) " << set_macro(g, [](const StateInfo& s) { return s.mission == Mission::BatteryLow; }) << "\n";
+    std::string progress;
+    for (std::size_t r = 0; r < g.rows.size(); ++r)
+        if (facts.progress[r]) progress += (progress.empty() ? "" : " || ") + std::string("x == ") + num(static_cast<int>(r));
+    o << "#define PROGRESS(x) " << (progress.empty() ? "false" : "(" + progress + ")") << "\n";
+    o << "#define TIMED(x) (IS_BACKOFF(x) || IS_TURN(x) || IS_GRASP(x) || IS_RELEASE(x) || IS_REST(x))\n"
+      << "#define TIMER_NOW(x) ((IS_BACKOFF(x) && backoff_done) || (IS_TURN(x) && turn_done) || "
+         "((IS_GRASP(x) || IS_RELEASE(x)) && grip_done) || (IS_REST(x) && rest_over))\n";
+    // Row guards with edge forced false: did the edge cause the row?
+    std::string noedge;
+    const std::regex edge_word("\\bedge\\b");
+    for (std::size_t r = 0; r < g.rows.size(); ++r)
+        if (g.rows[r].support & bit(Pred::edge))
+            noedge += (noedge.empty() ? "" : " || ") + std::string("(fired == ") + num(static_cast<int>(r)) + " && (" +
+                      std::regex_replace(g.rows[r].guard_expanded, edge_word, "false") + "))";
+    o << "#define FIRED_WITHOUT_EDGE (" << (noedge.empty() ? "false" : noedge) << ")\n\n";
+
+    for (std::size_t c = 0; c < g.states.size(); ++c)
+        if (g.states[c].composite && c != 0) w.enter_inline(static_cast<int>(c));
+    o << "inline enter0() {\n  m0 = " << g.states[0].initial_child << ";\n";
+    if (g.states[static_cast<std::size_t>(g.states[0].initial_child)].composite) o << "  enter" << g.states[0].initial_child << "();\n";
+    o << "}\n";
+    // Inner machines first in the file: Promela inlines expand textually.
+    for (std::size_t c = g.states.size(); c-- > 0;)
+        if (g.states[c].composite) w.step_inline(static_cast<int>(c));
+    o << "inline find_leaf() {\n";
+    w.leaf_of(0, "  ");
+    o << "}\n\n";
+
+    o << "/* choose one tick's inputs, as verify/model.cpp admits them */\n"
+      << "inline choose_inputs() {\n"
+      << "  if\n  :: frozen -> obj = f_obj; edge = f_edge; touch = f_touch; hive = f_hive\n"
+      << "  :: else ->\n"
+      << "    if :: obj = true :: obj = false fi;\n    if :: edge = true :: edge = false fi;\n"
+      << "    if :: touch = true :: touch = false fi;\n    if :: hive = true :: hive = false fi\n  fi;\n"
+      << "  if\n  :: e_batt -> batt_low = true\n  :: else -> if :: !frozen -> batt_low = true :: batt_low = false fi\n  fi;\n"
+      << "  if\n  :: e_work -> work_over = true\n  :: e_reset || frozen -> work_over = false\n"
+      << "  :: else -> if :: work_over = true :: work_over = false fi\n  fi;\n"
+      << "  backoff_done = false; turn_done = false; grip_done = false; rest_over = false;\n"
+      << "  if\n  :: e_fresh -> skip\n"
+      << "  :: else ->\n    if\n"
+      << "    :: IS_BACKOFF(leaf) -> if :: e_elapsed -> backoff_done = true :: else -> if :: backoff_done = true :: skip fi fi\n"
+      << "    :: IS_TURN(leaf) -> if :: e_elapsed -> turn_done = true :: else -> if :: turn_done = true :: skip fi fi\n"
+      << "    :: IS_GRASP(leaf) || IS_RELEASE(leaf) -> if :: e_elapsed -> grip_done = true :: else -> if :: grip_done = true :: skip fi fi\n"
+      << "    :: IS_REST(leaf) -> if :: e_elapsed -> rest_over = true :: else -> if :: rest_over = true :: skip fi fi\n"
+      << "    :: else -> skip\n    fi\n  fi\n}\n\n";
+
+    o << "active proctype robot() {\n  enter0();\n  find_leaf();\n  do\n  :: atomic {\n"
+      << "    choose_inputs();\n    before = leaf;\n";
+    o << "#ifdef CHECK_CONFLICT\n";
+    for (std::size_t c = 0; c < g.states.size(); ++c) {
+        const auto& s = g.states[c];
+        if (!s.composite) continue;
+        for (std::size_t a = 0; a < s.rows.size(); ++a)
+            for (std::size_t b = a + 1; b < s.rows.size(); ++b) {
+                const auto& ra = g.rows[static_cast<std::size_t>(s.rows[a])];
+                const auto& rb = g.rows[static_cast<std::size_t>(s.rows[b])];
+                if (ra.source != rb.source) continue;
+                o << "    assert(!(" << w.active(static_cast<int>(c)) << " && " << m(static_cast<int>(c)) << " == "
+                  << ra.source << " && (" << ra.guard << ") && (" << rb.guard << ")));\n";
+            }
+    }
+    o << "#endif\n";
+    o << "    fired = -1;\n    step0();\n    find_leaf();\n"
+      << "    /* what the environment remembers now */\n"
+      << "    e_batt = batt_low;\n"
+      << "    e_reset = fired >= 0 && IS_REST(before) && !IS_REST(leaf);\n"
+      << "    e_work = work_over && !e_reset;\n"
+      << "    e_elapsed = fired < 0 && TIMER_NOW(before);\n"
+      << "    e_fresh = fired >= 0;\n"
+      << "    if\n    :: fired >= 0 && IS_GRASP(before) -> e_holding = obj\n"
+      << "    :: fired >= 0 && IS_RELEASE(before) -> e_holding = false\n"
+      << "    :: else -> e_holding = e_holding && obj\n    fi;\n"
+      << "    /* the tick, as the ltl formulas see it */\n"
+      << "    s_fair = !(fired < 0 && TIMED(before) && !TIMER_NOW(before));\n"
+      << "    s_time = work_over || (fired >= 0 && IS_REST(before));\n"
+      << "    s_hive_line = IS_EDGEFOLLOW(before) && hive;\n"
+      << "    homing = HOMING(leaf);\n"
+      << "    dl_hold = fired < 0 && STILL(leaf) && !IS_STOPPED(leaf) && work_over && (!TIMED(leaf) || TIMER_NOW(leaf));\n"
+      << "    l1_hold = e_holding && !IS_RELEASE(leaf) && obj && !batt_low;\n"
+      << "    l2_hold = e_batt && !IS_STOPPED(leaf);\n"
+      << "    /* fairness, GF s_fair && GF s_time && GF (!homing || s_hive_line), as one GF fair_tick */\n"
+      << "    fair_tick = false;\n"
+      << "    if :: fc == 0 && s_fair -> fc = 1 :: else -> skip fi;\n"
+      << "    if :: fc == 1 && s_time -> fc = 2 :: else -> skip fi;\n"
+      << "    if :: fc == 2 && (!homing || s_hive_line) -> fc = 0; fair_tick = true :: else -> skip fi;\n"
+      << "    /* invariants */\n"
+      << "#ifdef CHECK_INV_NO_WANDER_HOLDING\n    assert(!(IS_WANDER(leaf) && e_holding));\n#endif\n"
+      << "#ifdef CHECK_INV_BATTERY_HEADS_HOME\n    assert(!(batt_low && !BATTERY_LOW(leaf) && !HOMING(leaf)));\n#endif\n"
+      << "#ifdef CHECK_INV_RELEASE_AT_HIVE\n    assert(!(fired >= 0 && IS_RELEASE(leaf) && !IS_RELEASE(before) && obj && !hive));\n#endif\n"
+      << "#ifdef CHECK_INV_REST_AT_HOME\n    assert(!(fired >= 0 && IS_REST(leaf) && !IS_REST(before) && !hive));\n#endif\n"
+      << "#ifdef CHECK_INV_NO_BACKOFF_RESTART_BY_EDGE\n"
+      << "    assert(!(fired >= 0 && IS_BACKOFF(before) && IS_BACKOFF(leaf) && edge && !FIRED_WITHOUT_EDGE));\n#endif\n"
+      << "    /* the world may freeze from here on (battery fine, work time not over) */\n"
+      << "    if\n    :: !frozen && !e_batt && !e_work -> frozen = true; f_obj = obj; f_edge = edge; f_touch = touch; f_hive = hive\n"
+      << "    :: true -> skip\n    fi;\n"
+      << "    /* inputs live for one tick only: forget them (a smaller state space) */\n    ";
+    for (Pred p : kAllPreds) o << pred_name(p) << " = false; ";
+    o << "before = 0;\n";
+    // An inactive submachine is entered afresh (no history), so its stale
+    // child is forgotten too: one SPIN state per chart configuration.
+    o << "   ";
+    for (std::size_t c = 1; c < g.states.size(); ++c)
+        if (g.states[c].composite)
+            o << " if :: !(" << w.active(static_cast<int>(c)) << ") -> " << m(static_cast<int>(c)) << " = 0 :: else -> skip fi;";
+    o << "\n  };\n"
+      << "  /* a trap is a frozen cycle of firing, non-progress rows: everything else is progress */\n"
+      << "  if\n  :: !frozen || fired < 0 || PROGRESS(fired) -> progress: skip\n  :: else -> skip\n  fi\n  od\n}\n\n";
+    o << "ltl deadlock { ! <>[] dl_hold }\n"
+      << "ltl live_grasp { []<> fair_tick -> ! <>[] l1_hold }\n"
+      << "ltl live_battery { []<> fair_tick -> ! <>[] l2_hold }\n";
+    return o.str();
+}
+
+} // namespace forager::verify
