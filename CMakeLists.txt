@@ -18,6 +18,8 @@ add_subdirectory(src)
 add_subdirectory(statecharts)
 add_subdirectory(verify)
 
+add_subdirectory(bench)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -44,6 +44,15 @@ case "${1:-}" in
       echo "drawing: $out/$chart.dot, $out/$chart.svg"
       echo
     done
+    # The check of both charts: exit 1 means violations were found (paper's are expected).
+    for chart in paper fixed; do
+      rc=0
+      "$bin" check --chart "$chart" --traces 1 --json "$out/check-$chart.json" \
+        --promela "$out/$chart.pml" --trace-dir "$out/traces-$chart" || rc=$?
+      [ "$rc" -le 1 ] || exit "$rc"
+      echo "check: '$chart' exit $rc; report $out/check-$chart.json, traces $out/traces-$chart/, Promela $out/$chart.pml"
+      echo
+    done
     ;;
   test)
     ctest --preset release

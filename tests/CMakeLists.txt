@@ -7,9 +7,18 @@ add_executable(forager_tests
   behaviors_test.cpp
   chart_test.cpp
   controller_test.cpp
-  dot_test.cpp)
-target_link_libraries(forager_tests PRIVATE forager_charts forager_core GTest::gtest_main forager_warnings)
+  dot_test.cpp
+  mutation_test.cpp
+  replay_test.cpp)
+target_link_libraries(forager_tests PRIVATE forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
+target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:forager>")
+add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
+
+# SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
+add_executable(forager_spin_tests spin_crosscheck_test.cpp)
+target_link_libraries(forager_spin_tests PRIVATE forager_verify GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS spin)
 
 # The command line as a user meets it: exit codes and one-line errors.
 add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:forager>)

@@ -1,10 +1,14 @@
 // forager dot / forager summary: the chart as a drawing or as text.
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "statecharts/chart.hpp"
 #include "statecharts/dot.hpp"
+#include "verify/trace.hpp"
 
 namespace forager::cli {
 
@@ -21,15 +25,37 @@ void emit(const std::string& out_path, const std::string& text) {
 }
 } // namespace
 
+verify::Trace read_trace(const std::string& path, const ChartGraph& g) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read trace '" + path + "'");
+    try {
+        return verify::trace_from_json(nlohmann::json::parse(in), g);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(path + ": not a valid trace: " + e.what());
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
+}
+
 Run add_dot(CLI::App& app) {
     auto* cmd = app.add_subcommand("dot", "write the chart as a Graphviz drawing (generated from the MSM table)");
-    struct Opts { std::string chart = "fixed"; std::string out; };
+    struct Opts { std::string chart = "fixed"; std::string out; std::string highlight; };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
     cmd->add_option("-o,--output", o->out, "write to FILE instead of standard output");
+    cmd->add_option("--highlight", o->highlight, "colour the path of a counterexample TRACE.json (forager check --trace-dir)");
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
-        emit(o->out, to_dot(make_chart(o->chart)->graph()));
+        const auto chart = make_chart(o->chart);
+        DotStyle style;
+        if (!o->highlight.empty()) {
+            const verify::Trace t = read_trace(o->highlight, chart->graph());
+            for (const auto& s : t.steps) {
+                if (s.row >= 0) style.highlight_rows.push_back(s.row);
+                style.highlight_states.push_back(s.leaf);
+            }
+        }
+        emit(o->out, to_dot(chart->graph(), style));
         return 0;
     };
 }

@@ -10,6 +10,7 @@
 #include "verify/report.hpp"
 
 namespace forager::cli {
+namespace fs = std::filesystem;
 
 Run add_check(CLI::App& app) {
     auto* cmd = app.add_subcommand("check", "explore the chart under every input and check it (exit 1 on a violation)");
@@ -35,6 +36,10 @@ Run add_check(CLI::App& app) {
             std::error_code ec;
             std::filesystem::create_directories(o->trace_dir, ec);
             if (ec) throw std::runtime_error("cannot create '" + o->trace_dir + "': " + ec.message());
+            // Traces of an earlier run would read as findings of this one.
+            for (const auto& c : report.checks)
+                for (int i = 1; fs::remove(fs::path(o->trace_dir) / (c.name + "-" + std::to_string(i) + ".json"), ec); ++i) {
+                }
             for (const auto& c : report.checks)
                 for (std::size_t i = 0; i < c.findings.size(); ++i) {
                     const auto& f = c.findings[i];

@@ -3,6 +3,10 @@
 // when run: 0 success, 1 a finding (a violated check), 2 usage or input error.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "statecharts/chart.hpp"
+#include "verify/trace.hpp"
 
 namespace forager::cli {
 
@@ -10,6 +14,9 @@ using Run = std::function<int()>;
 
 // A chart name option shared by the subcommands: --chart paper|fixed.
 CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
+
+// Reads a JSON trace written by `forager check --trace-dir` (throws, naming the file).
+verify::Trace read_trace(const std::string& path, const ChartGraph& g);
 
 Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);

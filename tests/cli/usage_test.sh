@@ -33,4 +33,24 @@ usage dot --chart paper -o "$tmp/no/such/dir/x.dot"
 grep -q '^digraph "paper"' "$tmp/p.dot" || fail "dot -o did not write the chart"
 ls "$tmp" | grep -q '\.tmp$' && fail "temporary file left behind"
 "$forager" summary --chart fixed | grep -q "^chart 'fixed'" || fail "summary"
+# check: exit 1 on violations, 0 when all hold; --json, --promela and
+# --trace-dir write their files; dot --highlight colours a trace.
+"$forager" check --chart fixed >"$tmp/fixed.txt"; rc=$?
+[ "$rc" -eq 0 ] || fail "check --chart fixed exited $rc, want 0"
+grep -q "verdict: all checks hold" "$tmp/fixed.txt" || fail "check fixed: no verdict"
+"$forager" check --chart paper --json "$tmp/p.json" --promela "$tmp/p.pml" --trace-dir "$tmp/traces" >"$tmp/paper.txt"; rc=$?
+[ "$rc" -eq 1 ] || fail "check --chart paper exited $rc, want 1"
+grep -q "livelock.*VIOLATED" "$tmp/paper.txt" || fail "check paper: no livelock"
+grep -q '"holds": false' "$tmp/p.json" || fail "check --json"
+grep -q '^active proctype robot' "$tmp/p.pml" || fail "check --promela"
+trace=$(ls "$tmp/traces"/livelock-*.json | tail -n 1)
+[ -f "$trace" ] || fail "check --trace-dir wrote no livelock trace"
+"$forager" dot --chart paper --highlight "$trace" | grep -q 'color=red' || fail "dot --highlight"
+echo '{"nope": 1}' >"$tmp/bad.json"
+usage dot --chart paper --highlight "$tmp/bad.json"
+grep -q "bad.json" "$tmp/err" || fail "bad trace not named: $(cat "$tmp/err")"
+usage dot --chart fixed --highlight "$trace"
+grep -q "not 'fixed'" "$tmp/err" || fail "trace of another chart: $(cat "$tmp/err")"
+usage dot --chart paper --highlight "$tmp/missing.json"
+usage check --chart paper --trace-dir /proc/forbidden
 echo "cli usage: ok"

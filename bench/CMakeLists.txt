@@ -1,0 +1,4 @@
+# Benchmarks print figures; they are not tests (docs/verification.md quotes them).
+add_executable(check_bench check_bench.cpp)
+target_link_libraries(check_bench PRIVATE forager_verify forager_warnings)
+add_dependencies(check_bench forager)

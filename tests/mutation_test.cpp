@@ -1,0 +1,134 @@
+// Deliberately broken variants of the `fixed` chart: the checker must report
+// each one, under the check that the break violates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "statecharts/fixed_parts.hpp"
+#include "statecharts/msm_reflect.hpp"
+#include "verify/checks.hpp"
+
+using namespace forager;
+using namespace forager::fixed_parts;
+
+namespace {
+
+template <class Top>
+verify::Report check_of(const char* name) {
+    static const ChartGraph graph = msm_reflect::read_graph<Top>(name);
+    const msm_reflect::MsmChart<Top> chart(graph);
+    return verify::check_chart(chart);
+}
+
+std::vector<std::string> violated(const verify::Report& r) {
+    std::vector<std::string> out;
+    for (const auto& c : r.checks)
+        if (!c.holds()) out.push_back(c.name);
+    return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+// The fixed top-level table with one row replaced: each mutant below swaps in
+// its own version of one row and keeps the others as they are.
+#define FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS                                          \
+    Go<Search, Night, all<work_over, R<N::N3>, no<batt_low>>>,                             \
+        Go<Search, BatteryLow, all<batt_low, R<N::N3>>>,                                   \
+        Go<Grasp, Return, all<grip_done, obj, R<N::fixed::N5>, no<batt_low>>>,             \
+        Go<Grasp, Release, all<grip_done, no<obj>, no<batt_low>>>,                         \
+        Go<Grasp, BatteryLow, all<batt_low, R<N::N3>>>,                                    \
+        Go<Return, Release, all<no<hive>, R<N::fixed::N6>>>,                               \
+        Go<Return, BatteryLow, all<batt_low, R<N::N3>>>,                                   \
+        Go<Release, Night, all<grip_done, work_over, R<N::N3>, no<batt_low>>>,             \
+        Go<Release, BatteryLow, all<batt_low, R<N::N3>>>,                                  \
+        Go<ExitHome, Search, all<turn_done, R<N::fixed::N4>>>,                             \
+        Go<ExitHome, Night, all<turn_done, work_over, R<N::N3>, no<batt_low>>>,            \
+        Go<ExitHome, BatteryLow, all<batt_low, R<N::N3>>>,                                 \
+        Go<Night, BatteryLow, all<batt_low, R<N::N3>>>
+
+// As shipped (the control: every check holds).
+struct Control_ : Machine<Control_> {
+    static constexpr const char* name = "control";
+    using initial_state = Search;
+    struct transition_table : boost::mpl::vector<
+        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
+        Go<Return, Release, all<hive, no<batt_low>>>,
+        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
+        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
+        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
+};
+
+// A guard term dropped: Search -> Grasp loses !batt_low.
+struct DroppedTerm_ : Machine<DroppedTerm_> {
+    static constexpr const char* name = "dropped-term";
+    using initial_state = Search;
+    struct transition_table : boost::mpl::vector<
+        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>>>,
+        Go<Return, Release, all<hive, no<batt_low>>>,
+        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
+        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
+        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
+};
+
+// A target swapped: at the hive the robot searches on instead of releasing.
+struct SwappedTarget_ : Machine<SwappedTarget_> {
+    static constexpr const char* name = "swapped-target";
+    using initial_state = Search;
+    struct transition_table : boost::mpl::vector<
+        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
+        Go<Return, Search, all<hive, no<batt_low>>>,
+        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
+        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
+        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
+};
+
+// An exit removed: nothing leaves Night after the rest.
+struct RemovedExit_ : Machine<RemovedExit_> {
+    static constexpr const char* name = "removed-exit";
+    using initial_state = Search;
+    struct transition_table : boost::mpl::vector<
+        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
+        Go<Return, Release, all<hive, no<batt_low>>>,
+        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
+        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
+};
+
+// Two guards made to overlap: Release -> ExitHome no longer excludes work over.
+struct Overlap_ : Machine<Overlap_> {
+    static constexpr const char* name = "overlap";
+    using initial_state = Search;
+    struct transition_table : boost::mpl::vector<
+        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
+        Go<Return, Release, all<hive, no<batt_low>>>,
+        Go<Release, ExitHome, all<grip_done, no<batt_low>>>,
+        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
+        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
+};
+
+} // namespace
+
+TEST(Mutation, ControlHoldsEverywhere) {
+    const auto r = check_of<Sub<Control_>>("control");
+    EXPECT_TRUE(r.holds()) << ::testing::PrintToString(violated(r));
+}
+
+TEST(Mutation, DroppedGuardTermIsAConflict) {
+    const auto v = violated(check_of<Sub<DroppedTerm_>>("dropped-term"));
+    EXPECT_TRUE(has(v, "conflict")) << ::testing::PrintToString(v);
+}
+
+TEST(Mutation, SwappedTargetWandersWithTheObject) {
+    const auto v = violated(check_of<Sub<SwappedTarget_>>("swapped-target"));
+    EXPECT_TRUE(has(v, "inv.no-wander-holding")) << ::testing::PrintToString(v);
+    EXPECT_TRUE(has(v, "live.grasp-released")) << ::testing::PrintToString(v);
+}
+
+TEST(Mutation, RemovedExitIsADeadlock) {
+    const auto v = violated(check_of<Sub<RemovedExit_>>("removed-exit"));
+    EXPECT_TRUE(has(v, "deadlock")) << ::testing::PrintToString(v);
+}
+
+TEST(Mutation, OverlappingGuardsAreAConflict) {
+    const auto v = violated(check_of<Sub<Overlap_>>("overlap"));
+    EXPECT_TRUE(has(v, "conflict")) << ::testing::PrintToString(v);
+}
