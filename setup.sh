@@ -48,8 +48,9 @@ case "${1:-}" in
     for chart in paper fixed; do
       rc=0
       "$bin" check --chart "$chart" --traces 1 --json "$out/check-$chart.json" \
-        --promela "$out/$chart.pml" --trace-dir "$out/traces-$chart" || rc=$?
+        --trace-dir "$out/traces-$chart" || rc=$?
       [ "$rc" -le 1 ] || exit "$rc"
+      "$bin" check --chart "$chart" --promela "$out/$chart.pml" >/dev/null
       echo "check: '$chart' exit $rc; report $out/check-$chart.json, traces $out/traces-$chart/, Promela $out/$chart.pml"
       echo
     done

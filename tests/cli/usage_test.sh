@@ -38,8 +38,10 @@ ls "$tmp" | grep -q '\.tmp$' && fail "temporary file left behind"
 "$forager" check --chart fixed >"$tmp/fixed.txt"; rc=$?
 [ "$rc" -eq 0 ] || fail "check --chart fixed exited $rc, want 0"
 grep -q "verdict: all checks hold" "$tmp/fixed.txt" || fail "check fixed: no verdict"
-"$forager" check --chart paper --json "$tmp/p.json" --promela "$tmp/p.pml" --trace-dir "$tmp/traces" >"$tmp/paper.txt"; rc=$?
+"$forager" check --chart paper --json "$tmp/p.json" --trace-dir "$tmp/traces" >"$tmp/paper.txt"; rc=$?
 [ "$rc" -eq 1 ] || fail "check --chart paper exited $rc, want 1"
+"$forager" check --chart paper --promela "$tmp/p.pml" >/dev/null; rc=$?
+[ "$rc" -eq 0 ] || fail "check --promela exited $rc, want 0 (SPIN gives the verdict)"
 grep -q "livelock.*VIOLATED" "$tmp/paper.txt" || fail "check paper: no livelock"
 grep -q '"holds": false' "$tmp/p.json" || fail "check --json"
 grep -q '^active proctype robot' "$tmp/p.pml" || fail "check --promela"
