@@ -39,4 +39,28 @@ struct ExitHome_ : Machine<ExitHome_<Extra...>> {
     > {};
 };
 
+// Night time: return home (by the chart's own Return), then rest when `RestWhen`.
+template <class Return, class RestWhen>
+struct Night_ : Machine<Night_<Return, RestWhen>> {
+    static constexpr const char* name = "Night";
+    static constexpr Mission mission = Mission::ReturnToHive;
+    using initial_state = Return;
+    struct transition_table : boost::mpl::vector<
+        //  source   target  guard
+        Go< Return,  Rest,   RestWhen >
+    > {};
+};
+
+// Battery low: return home, then stop for good at the hive.
+template <class Return>
+struct BatteryLow_ : Machine<BatteryLow_<Return>> {
+    static constexpr const char* name = "BatteryLow";
+    static constexpr Mission mission = Mission::BatteryLow;
+    using initial_state = Return;
+    struct transition_table : boost::mpl::vector<
+        //  source   target    guard
+        Go< Return,  Stopped,  hive >
+    > {};
+};
+
 } // namespace forager::blocks

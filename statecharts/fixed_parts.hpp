@@ -57,26 +57,7 @@ struct Return_ : Machine<Return_> {
 };
 using Return = Sub<Return_>;
 
-struct Night_ : Machine<Night_> {
-    static constexpr const char* name = "Night";
-    static constexpr Mission mission = Mission::ReturnToHive;
-    using initial_state = Return;
-    struct transition_table : boost::mpl::vector<
-        //  source   target  guard
-        Go< Return,  Rest,   all<R<N::fixed::N8>, no<batt_low>> >
-    > {};
-};
-using Night = Sub<Night_>;
-
-struct BatteryLow_ : Machine<BatteryLow_> {
-    static constexpr const char* name = "BatteryLow";
-    static constexpr Mission mission = Mission::BatteryLow;
-    using initial_state = Return;
-    struct transition_table : boost::mpl::vector<
-        //  source   target    guard
-        Go< Return,  Stopped,  hive >
-    > {};
-};
-using BatteryLow = Sub<BatteryLow_>;
+using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;
+using BatteryLow = Sub<BatteryLow_<Return>>;
 
 } // namespace forager::fixed_parts

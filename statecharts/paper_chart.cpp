@@ -56,28 +56,8 @@ struct Return_ : Machine<Return_> {
 };
 using Return = Sub<Return_>;
 
-// Night time: return home, then rest.
-struct Night_ : Machine<Night_> {
-    static constexpr const char* name = "Night";
-    static constexpr Mission mission = Mission::ReturnToHive;
-    using initial_state = Return;
-    struct transition_table : boost::mpl::vector<
-        //  source   target  guard
-        Go< Return,  Rest,   R<N::paper::N8> >
-    > {};
-};
-using Night = Sub<Night_>;
-
-struct BatteryLow_ : Machine<BatteryLow_> {
-    static constexpr const char* name = "BatteryLow";
-    static constexpr Mission mission = Mission::BatteryLow;
-    using initial_state = Return;
-    struct transition_table : boost::mpl::vector<
-        //  source   target    guard
-        Go< Return,  Stopped,  hive >
-    > {};
-};
-using BatteryLow = Sub<BatteryLow_>;
+using Night = Sub<Night_<Return, R<N::paper::N8>>>;
+using BatteryLow = Sub<BatteryLow_<Return>>;
 
 struct Paper_ : Machine<Paper_> {
     static constexpr const char* name = "paper";

@@ -29,8 +29,7 @@ std::vector<std::string> violated(const verify::Report& r) {
 
 bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
 
-// The fixed top-level table with one row replaced: each mutant below swaps in
-// its own version of one row and keeps the others as they are.
+// The rows of the fixed top-level table that no mutant changes.
 #define FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS                                          \
     Go<Search, Night, all<work_over, R<N::N3>, no<batt_low>>>,                             \
         Go<Search, BatteryLow, all<batt_low, R<N::N3>>>,                                   \
@@ -46,89 +45,56 @@ bool has(const std::vector<std::string>& v, const std::string& s) { return std::
         Go<ExitHome, BatteryLow, all<batt_low, R<N::N3>>>,                                 \
         Go<Night, BatteryLow, all<batt_low, R<N::N3>>>
 
+// The fixed top-level table with its four rows that the mutants change
+// given as parameters (NightExit may be left out).
+template <class SearchGrasp, class ReturnHome, class ReleaseExit, class... NightExit>
+struct Variant_ : Machine<Variant_<SearchGrasp, ReturnHome, ReleaseExit, NightExit...>> {
+    static constexpr const char* name = "variant";
+    using initial_state = Search;
+    struct transition_table
+        : boost::mpl::vector<SearchGrasp, ReturnHome, ReleaseExit, NightExit..., FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
+};
+
+using SearchGrasp = Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>;
+using ReturnHome = Go<Return, Release, all<hive, no<batt_low>>>;
+using ReleaseExit = Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>;
+using NightExit = Go<Night, ExitHome, all<rest_over, no<batt_low>>>;
+
 // As shipped (the control: every check holds).
-struct Control_ : Machine<Control_> {
-    static constexpr const char* name = "control";
-    using initial_state = Search;
-    struct transition_table : boost::mpl::vector<
-        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
-        Go<Return, Release, all<hive, no<batt_low>>>,
-        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
-        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
-        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
-};
-
+using Control = Sub<Variant_<SearchGrasp, ReturnHome, ReleaseExit, NightExit>>;
 // A guard term dropped: Search -> Grasp loses !batt_low.
-struct DroppedTerm_ : Machine<DroppedTerm_> {
-    static constexpr const char* name = "dropped-term";
-    using initial_state = Search;
-    struct transition_table : boost::mpl::vector<
-        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>>>,
-        Go<Return, Release, all<hive, no<batt_low>>>,
-        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
-        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
-        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
-};
-
+using DroppedTerm = Sub<Variant_<Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>>>, ReturnHome, ReleaseExit, NightExit>>;
 // A target swapped: at the hive the robot searches on instead of releasing.
-struct SwappedTarget_ : Machine<SwappedTarget_> {
-    static constexpr const char* name = "swapped-target";
-    using initial_state = Search;
-    struct transition_table : boost::mpl::vector<
-        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
-        Go<Return, Search, all<hive, no<batt_low>>>,
-        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
-        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
-        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
-};
-
+using SwappedTarget = Sub<Variant_<SearchGrasp, Go<Return, Search, all<hive, no<batt_low>>>, ReleaseExit, NightExit>>;
 // An exit removed: nothing leaves Night after the rest.
-struct RemovedExit_ : Machine<RemovedExit_> {
-    static constexpr const char* name = "removed-exit";
-    using initial_state = Search;
-    struct transition_table : boost::mpl::vector<
-        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
-        Go<Return, Release, all<hive, no<batt_low>>>,
-        Go<Release, ExitHome, all<grip_done, R<N::fixed::N7>, no<batt_low>>>,
-        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
-};
-
+using RemovedExit = Sub<Variant_<SearchGrasp, ReturnHome, ReleaseExit>>;
 // Two guards made to overlap: Release -> ExitHome no longer excludes work over.
-struct Overlap_ : Machine<Overlap_> {
-    static constexpr const char* name = "overlap";
-    using initial_state = Search;
-    struct transition_table : boost::mpl::vector<
-        Go<Search, Grasp, all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>>>,
-        Go<Return, Release, all<hive, no<batt_low>>>,
-        Go<Release, ExitHome, all<grip_done, no<batt_low>>>,
-        Go<Night, ExitHome, all<rest_over, no<batt_low>>>,
-        FIXED_ROWS_EXCEPT_GRASP_AND_RELEASE_EXITS> {};
-};
+using Overlap = Sub<Variant_<SearchGrasp, ReturnHome, Go<Release, ExitHome, all<grip_done, no<batt_low>>>, NightExit>>;
 
 } // namespace
 
 TEST(Mutation, ControlHoldsEverywhere) {
-    const auto r = check_of<Sub<Control_>>("control");
+    const auto r = check_of<Control>("control");
     EXPECT_TRUE(r.holds()) << ::testing::PrintToString(violated(r));
 }
 
 TEST(Mutation, DroppedGuardTermIsAConflict) {
-    const auto v = violated(check_of<Sub<DroppedTerm_>>("dropped-term"));
+    const auto v = violated(check_of<DroppedTerm>("dropped-term"));
     EXPECT_TRUE(has(v, "conflict")) << ::testing::PrintToString(v);
 }
 
 TEST(Mutation, SwappedTargetWandersWithTheObject) {
-    const auto v = violated(check_of<Sub<SwappedTarget_>>("swapped-target"));
+    const auto v = violated(check_of<SwappedTarget>("swapped-target"));
     EXPECT_TRUE(has(v, "inv.no-wander-holding")) << ::testing::PrintToString(v);
     EXPECT_TRUE(has(v, "live.grasp-released")) << ::testing::PrintToString(v);
 }
 
 TEST(Mutation, RemovedExitIsADeadlock) {
-    const auto v = violated(check_of<Sub<RemovedExit_>>("removed-exit"));
+    const auto v = violated(check_of<RemovedExit>("removed-exit"));
     EXPECT_TRUE(has(v, "deadlock")) << ::testing::PrintToString(v);
 }
 
 TEST(Mutation, OverlappingGuardsAreAConflict) {
-    const auto v = violated(check_of<Sub<Overlap_>>("overlap"));
+    const auto v = violated(check_of<Overlap>("overlap"));
     EXPECT_TRUE(has(v, "conflict")) << ::testing::PrintToString(v);
 }
