@@ -17,6 +17,7 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(src)
 add_subdirectory(statecharts)
 add_subdirectory(verify)
+add_subdirectory(sim)
 
 add_subdirectory(bench)
 

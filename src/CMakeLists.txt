@@ -14,5 +14,6 @@ add_executable(forager
   cli/main.cpp
   cli/atomic_file.cpp
   cli/cmd_chart.cpp
-  cli/cmd_check.cpp)
-target_link_libraries(forager PRIVATE forager_verify forager_charts forager_core CLI11::CLI11 forager_warnings)
+  cli/cmd_check.cpp
+  cli/cmd_sim.cpp)
+target_link_libraries(forager PRIVATE forager_sim forager_verify forager_charts forager_core CLI11::CLI11 forager_warnings)

@@ -15,6 +15,11 @@ target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:fora
 add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
 
+# The simulated world.
+add_executable(forager_sim_tests sim_world_test.cpp)
+target_link_libraries(forager_sim_tests PRIVATE forager_sim GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
+
 # SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
 add_executable(forager_spin_tests spin_crosscheck_test.cpp)
 target_link_libraries(forager_spin_tests PRIVATE forager_verify GTest::gtest_main forager_warnings)

@@ -21,5 +21,6 @@ verify::Trace read_trace(const std::string& path, const ChartGraph& g);
 Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);
 Run add_check(CLI::App& app);
+Run add_sim(CLI::App& app);
 
 } // namespace forager::cli

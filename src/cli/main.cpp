@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
         forager::cli::add_dot(app),
         forager::cli::add_summary(app),
         forager::cli::add_check(app),
+        forager::cli::add_sim(app),
     };
     try {
         app.parse(argc, argv);

@@ -1,0 +1,44 @@
+#pragma once
+// The mission's arena as plain data, in decimetres (1 unit = 10 cm): Box2D
+// wants moving bodies of 0.1..10 units, and the robot (1.8 x 1.2 dm) and the
+// stuff objects (0.5 dm) all fall in that range with decimetres.
+#include <cstdint>
+#include <vector>
+
+namespace forager::sim {
+
+struct Vec {
+    double x = 0;
+    double y = 0;
+};
+
+// An axis-aligned box: obstacles and the hive.
+struct Box {
+    Vec center;
+    double half_w = 1;
+    double half_h = 1;
+};
+
+struct Arena {
+    // The black line's centre runs along this rectangle, centred on the origin.
+    double width = 18.0;     // 1.8 m: the paper's figures are lost; a table-top area
+    double height = 12.0;    // 1.2 m
+    double line_width = 0.2; // 2 cm of black tape
+    // The hive stands on the middle of the bottom line: a robot following the
+    // line (keeping it on its right, so anticlockwise) meets it head on.
+    Box hive{{0.0, -6.0}, 0.75, 0.75};
+    std::vector<Box> obstacles;
+    std::vector<Vec> objects;    // stuff objects (cylinders)
+    double object_radius = 0.25; // 5 cm across
+    Vec robot_start{0.0, -3.5};  // in the home area, facing into the search area
+    double robot_heading = 1.5707963267948966;
+};
+
+// The paper's mission: one 2 x 2 dm obstacle and nine objects placed at random
+// from `seed`, never overlapping each other, the hive or the start, inside the line.
+Arena default_arena(std::uint64_t seed);
+
+// Whether p lies inside the search area, `margin` away from the line's inner edge.
+bool inside(const Arena& a, Vec p, double margin);
+
+} // namespace forager::sim

@@ -1,0 +1,119 @@
+#include "sim/mission.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "core/controller.hpp"
+#include "sim/world.hpp"
+#include "statecharts/chart.hpp"
+
+namespace forager::sim {
+
+bool MissionResult::has(const std::string& kind) const {
+    for (const auto& f : failures)
+        if (f.kind == kind) return true;
+    return false;
+}
+
+namespace {
+std::string top_of(const std::string& path) { return path.substr(0, path.find('/')); }
+double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
+} // namespace
+
+MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    Controller controller(make_chart(opt.chart), params);
+    World world(arena, robot, params.seed);
+    MissionResult res;
+    res.chart = opt.chart;
+    res.seed = params.seed;
+    res.objects = static_cast<int>(world.object_count());
+
+    std::ofstream trace;
+    if (!opt.trace_csv.empty()) {
+        trace.open(opt.trace_csv + ".tmp", std::ios::trunc);
+        if (!trace) throw std::runtime_error("cannot write trace '" + opt.trace_csv + "'");
+        trace << "t,x,y,heading,floor_light,gripper_light,ultrasonic_cm,touch,battery_mv,predicates,state,left,right,gripper\n";
+    }
+
+    std::set<int> home;          // objects delivered so far
+    double last_delivery = 0;
+    int held_before = -1;
+    bool resting_before = false;
+    std::deque<std::pair<double, Vec>> recent; // (t, position) while not resting
+    MotorCommand cmd;
+    double next_control = 0;
+    double t = 0;
+    Vec last{arena.robot_start};
+    char line[256];
+    while (t < opt.duration_s) {
+        if (t + 1e-9 >= next_control) {
+            const Readings r = world.sense();
+            cmd = controller.tick(r, t);
+            next_control += opt.control_dt;
+            const std::string& path = controller.state_path();
+            res.time_in[top_of(path)] += opt.control_dt;
+            const Pose p = world.pose();
+            if (trace.is_open()) {
+                std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%.1f,", t, p.x, p.y, p.heading,
+                              r.floor_light, r.gripper_light, r.ultrasonic_cm, r.touch ? 1 : 0, r.battery_mv);
+                trace << line << to_string(controller.predicates()) << ',' << path << ',' << cmd.left << ','
+                      << cmd.right << ',' << cmd.gripper << '\n';
+            }
+            const bool resting = controller.clocks().phase == Phase::Rest || controller.clocks().phase == Phase::Stopped;
+            if (resting && !resting_before && controller.clocks().phase == Phase::Rest) ++res.rests;
+            if (!resting && resting_before && controller.clocks().phase != Phase::Stopped) ++res.work_cycles;
+            resting_before = resting;
+            if (path.find("Stopped") != std::string::npos && !res.has("battery-stop"))
+                res.failures.push_back({"battery-stop", t, p.x, p.y});
+            // Stuck: confined to a small region, without a delivery, while not resting.
+            if (!resting) {
+                recent.push_back({t, {p.x, p.y}});
+                while (!recent.empty() && recent.front().first < t - opt.stuck_window_s) recent.pop_front();
+                bool confined = t - last_delivery >= opt.stuck_window_s && recent.front().first <= t - opt.stuck_window_s + 1;
+                for (const auto& q : recent) confined = confined && dist(q.second, recent.front().second) < opt.stuck_radius;
+                if (confined && !res.has("stuck")) res.failures.push_back({"stuck", t, p.x, p.y});
+            }
+        }
+        world.step(opt.physics_dt, cmd);
+        t += opt.physics_dt;
+        const Pose p = world.pose();
+        res.distance_dm += dist({p.x, p.y}, last);
+        last = {p.x, p.y};
+
+        const int held = world.held_object();
+        if (held >= 0 && held_before < 0 && home.count(held)) res.failures.push_back({"re-collected", t, p.x, p.y});
+        if (held < 0 && held_before >= 0) {
+            if (dist(world.object(static_cast<std::size_t>(held_before)), arena.hive.center) < opt.home_radius) {
+                if (home.insert(held_before).second) {
+                    res.collection_s.push_back(t - last_delivery);
+                    last_delivery = t;
+                }
+            } else {
+                home.erase(held_before);
+            }
+        }
+        held_before = held;
+        if (world.escaped()) {
+            res.failures.push_back({"escaped", t, p.x, p.y});
+            break;
+        }
+        if (static_cast<int>(home.size()) == res.objects) break; // mission complete
+    }
+    res.delivered = static_cast<int>(home.size());
+    res.sim_s = t;
+    res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (trace.is_open()) {
+        trace.close();
+        if (!trace || std::rename((opt.trace_csv + ".tmp").c_str(), opt.trace_csv.c_str()) != 0)
+            throw std::runtime_error("cannot write trace '" + opt.trace_csv + "'");
+    }
+    return res;
+}
+
+} // namespace forager::sim

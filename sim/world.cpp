@@ -1,0 +1,219 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace forager::sim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity = 98.1;  // dm/s^2
+constexpr double kBlack = 5.0;     // floor light on the line
+constexpr double kWhite = 75.0;    // ... on the white floor
+constexpr double kBlend = 0.05;    // half a centimetre of grey at the line's edge
+
+// What a fixture is, in its user data.
+enum Kind : std::uintptr_t { kNone, kRobot, kBumper, kObstacle, kHive, kObjectBase = 100 };
+
+std::uintptr_t kind_of(const b2Fixture* f) { return const_cast<b2Fixture*>(f)->GetUserData().pointer; } // Box2D 2.4 has no const accessor
+
+b2Vec2 v2(Vec v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+
+void add_box(b2Body* body, double hx, double hy, Vec centre, Kind kind, bool sensor, double density) {
+    b2PolygonShape shape;
+    shape.SetAsBox(static_cast<float>(hx), static_cast<float>(hy), v2(centre), 0.0f);
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.isSensor = sensor;
+    fd.density = static_cast<float>(density);
+    fd.friction = 0.3f;
+    fd.userData.pointer = kind;
+    body->CreateFixture(&fd);
+}
+
+// Nearest hit of a ray on the hive or an obstacle (what the ultrasonic sensor sees).
+struct SonarRay : b2RayCastCallback {
+    float fraction = 1.0f;
+    float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
+        const auto k = kind_of(f);
+        if (k != kHive && k != kObstacle) return -1.0f;
+        fraction = std::min(fraction, frac);
+        return frac;
+    }
+};
+} // namespace
+
+double gaussian(Rng& r, double sd) {
+    if (sd <= 0) return 0;
+    const double u1 = (static_cast<double>(r.next() >> 11) + 1.0) / 9007199254740993.0;
+    const double u2 = static_cast<double>(r.next() >> 11) / 9007199254740992.0;
+    return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
+}
+
+World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
+    : arena_(arena), spec_(spec), noise_(Rng::seeded(seed, 200)), world_(std::make_unique<b2World>(b2Vec2(0, 0))),
+      battery_mv_(spec.battery_start_mv) {
+    b2BodyDef ground_def;
+    ground_ = world_->CreateBody(&ground_def);
+    add_box(ground_, arena.hive.half_w, arena.hive.half_h, arena.hive.center, kHive, false, 0);
+    for (const Box& o : arena.obstacles) add_box(ground_, o.half_w, o.half_h, o.center, kObstacle, false, 0);
+
+    for (std::size_t i = 0; i < arena.objects.size(); ++i) {
+        b2BodyDef def;
+        def.type = b2_dynamicBody;
+        def.position = v2(arena.objects[i]);
+        b2Body* body = world_->CreateBody(&def);
+        b2CircleShape circle;
+        circle.m_radius = static_cast<float>(arena.object_radius);
+        b2FixtureDef fd;
+        fd.shape = &circle;
+        fd.density = 0.05f; // about 10 g
+        fd.friction = 0.3f;
+        fd.userData.pointer = kObjectBase + i;
+        body->CreateFixture(&fd);
+        b2FrictionJointDef drag;
+        drag.Initialize(ground_, body, body->GetWorldCenter());
+        drag.maxForce = static_cast<float>(0.4 * body->GetMass() * kGravity);
+        drag.maxTorque = static_cast<float>(0.4 * body->GetMass() * kGravity * arena.object_radius);
+        world_->CreateJoint(&drag);
+        objects_.push_back(body);
+    }
+
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = v2(arena.robot_start);
+    def.angle = static_cast<float>(arena.robot_heading);
+    def.bullet = false;
+    robot_ = world_->CreateBody(&def);
+    add_box(robot_, spec.length / 2, spec.width / 2, {0, 0}, kRobot, false, spec.mass_kg / (spec.length * spec.width));
+    // Touch bumpers at the front corners, beside the jaws' opening.
+    const double bx = spec.length / 2 + spec.bumper_depth / 2;
+    const double side = (spec.width / 2 - spec.jaws_half_width) / 2;
+    const double by = spec.jaws_half_width + side;
+    for (double sign : {1.0, -1.0}) add_box(robot_, spec.bumper_depth / 2, side, {bx, sign * by}, kBumper, true, 0);
+    for (b2Fixture* f = robot_->GetFixtureList(); f; f = f->GetNext())
+        if (kind_of(f) == kBumper) bumpers_.push_back(f);
+}
+
+Pose World::pose() const {
+    const b2Vec2 p = robot_->GetPosition();
+    return {p.x, p.y, robot_->GetAngle()};
+}
+
+Vec World::object(std::size_t i) const {
+    const b2Vec2 p = objects_[i]->GetPosition();
+    return {p.x, p.y};
+}
+
+Vec World::to_world(double bx, double by) const {
+    const b2Vec2 p = robot_->GetWorldPoint(b2Vec2(static_cast<float>(bx), static_cast<float>(by)));
+    return {p.x, p.y};
+}
+
+bool World::in_jaws(Vec p) const {
+    const b2Vec2 local = robot_->GetLocalPoint(v2(p));
+    const double front = spec_.length / 2;
+    return local.x >= front - 0.05 && local.x <= front + spec_.jaws_depth && std::abs(local.y) <= spec_.jaws_half_width;
+}
+
+double World::floor_light_at(Vec p) const {
+    // Distance to the line's centre, which runs along the arena rectangle.
+    const double dx = std::abs(p.x) - arena_.width / 2;
+    const double dy = std::abs(p.y) - arena_.height / 2;
+    const double d = (dx < 0 && dy < 0) ? std::min(-dx, -dy) : std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+    const double t = std::clamp((d - arena_.line_width / 2) / (2 * kBlend) + 0.5, 0.0, 1.0);
+    return kBlack + (kWhite - kBlack) * t;
+}
+
+bool World::escaped() const {
+    // Wholly outside: the body no longer overlaps the area the line's outer edge encloses.
+    b2PolygonShape area;
+    area.SetAsBox(static_cast<float>(arena_.width / 2 + arena_.line_width / 2),
+                  static_cast<float>(arena_.height / 2 + arena_.line_width / 2));
+    const b2Shape* body = robot_->GetFixtureList()->GetShape();
+    for (const b2Fixture* f = robot_->GetFixtureList(); f; f = f->GetNext())
+        if (kind_of(f) == kRobot) body = f->GetShape();
+    b2Transform origin;
+    origin.SetIdentity();
+    return !b2TestOverlap(&area, 0, body, 0, origin, robot_->GetTransform());
+}
+
+void World::drive(double dt) {
+    const double lag = 1.0 - std::exp(-dt / spec_.motor_tau_s);
+    wheel_l_ += (target_l_ - wheel_l_) * lag;
+    wheel_r_ += (target_r_ - wheel_r_) * lag;
+    const double v = (wheel_l_ + wheel_r_) / 2;
+    const double w = (wheel_r_ - wheel_l_) / spec_.track;
+    const b2Vec2 fwd = robot_->GetWorldVector(b2Vec2(1, 0));
+    const b2Vec2 left = robot_->GetWorldVector(b2Vec2(0, 1));
+    const b2Vec2 vel = robot_->GetLinearVelocity();
+    const double m = robot_->GetMass();
+    // Wheels push along the heading and hold sideways, up to the traction limit.
+    const double limit = spec_.max_traction_n * 10.0 * dt; // N = 10 kg dm/s^2
+    const double jf = std::clamp(m * (v - b2Dot(vel, fwd)), -limit, limit);
+    const double jl = std::clamp(-m * b2Dot(vel, left), -limit, limit);
+    robot_->ApplyLinearImpulseToCenter(static_cast<float>(jf) * fwd + static_cast<float>(jl) * left, true);
+    robot_->ApplyAngularImpulse(static_cast<float>(robot_->GetInertia() * (w - robot_->GetAngularVelocity())), true);
+}
+
+void World::step(double dt, const MotorCommand& cmd) {
+    const double rim = spec_.max_wheel_dps * kPi / 180.0 * spec_.wheel_radius; // dm/s at power 100
+    target_l_ = std::clamp(cmd.left, -100, 100) / 100.0 * rim;
+    target_r_ = std::clamp(cmd.right, -100, 100) / 100.0 * rim;
+    drive(dt);
+
+    gripper_ = std::clamp(gripper_ + std::clamp(cmd.gripper, -100, 100) / 50.0 * dt / spec_.gripper_close_s, 0.0, 1.0);
+    if (gripper_ >= 1.0 && grip_ == nullptr) {
+        for (std::size_t i = 0; i < objects_.size(); ++i) {
+            if (!in_jaws(object(i))) continue;
+            b2WeldJointDef weld;
+            weld.Initialize(robot_, objects_[i], objects_[i]->GetWorldCenter());
+            grip_ = world_->CreateJoint(&weld);
+            held_ = static_cast<int>(i);
+            break;
+        }
+    }
+    if (gripper_ < 0.5 && grip_ != nullptr) {
+        world_->DestroyJoint(grip_);
+        grip_ = nullptr;
+        held_ = -1;
+    }
+    const double load = (std::abs(cmd.left) + std::abs(cmd.right)) / 200.0 + std::abs(cmd.gripper) / 400.0;
+    battery_mv_ -= spec_.battery_drain_mv_s * load * dt;
+    world_->Step(static_cast<float>(dt), 8, 3);
+}
+
+Readings World::sense() {
+    Readings r;
+    r.floor_light = std::clamp(floor_light_at(to_world(spec_.floor_sensor_x, 0)) + gaussian(noise_, spec_.light_noise), 0.0, 100.0);
+
+    bool seen = false;
+    for (std::size_t i = 0; i < objects_.size() && !seen; ++i) seen = in_jaws(object(i));
+    r.gripper_light = std::clamp((seen ? 80.0 : 10.0) + gaussian(noise_, spec_.light_noise), 0.0, 100.0);
+
+    const Vec eye = to_world(spec_.length / 2, 0);
+    const double range = 25.5; // 255 cm
+    double nearest = 1.0;
+    const double heading = robot_->GetAngle();
+    for (int k = 0; k < spec_.us_rays; ++k) {
+        const double a = heading + (spec_.us_rays == 1 ? 0.0
+                                                       : (-1.0 + 2.0 * k / (spec_.us_rays - 1)) * spec_.us_half_angle_deg * kPi / 180);
+        SonarRay ray;
+        world_->RayCast(&ray, v2(eye), v2({eye.x + range * std::cos(a), eye.y + range * std::sin(a)}));
+        nearest = std::min(nearest, static_cast<double>(ray.fraction));
+    }
+    r.ultrasonic_cm = nearest >= 1.0 ? 255.0 : std::clamp(nearest * range * 10.0 + gaussian(noise_, spec_.us_noise_cm), 0.0, 255.0);
+
+    for (const b2Contact* c = world_->GetContactList(); c && !r.touch; c = c->GetNext()) {
+        if (!c->IsTouching()) continue;
+        const b2Fixture* a = c->GetFixtureA();
+        const b2Fixture* b = c->GetFixtureB();
+        if (kind_of(b) == kBumper) std::swap(a, b);
+        if (kind_of(a) != kBumper || kind_of(b) == kRobot || kind_of(b) == kBumper) continue;
+        if (held_ >= 0 && kind_of(b) == kObjectBase + static_cast<std::uintptr_t>(held_)) continue;
+        r.touch = true;
+    }
+    r.battery_mv = std::max(battery_mv_, 0.0);
+    return r;
+}
+
+} // namespace forager::sim

@@ -1,0 +1,71 @@
+#pragma once
+// The Box2D world of one mission: top-down, zero gravity, fixed time step.
+// Objects drag on the floor through friction joints to a ground body (Box2D's
+// top-down friction); the robot's wheels cancel its sideways velocity each
+// step up to the traction limit. Deterministic for a given arena and seed.
+#include <box2d/box2d.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/readings.hpp"
+#include "core/rng.hpp"
+#include "sim/arena.hpp"
+#include "sim/robot.hpp"
+
+namespace forager::sim {
+
+struct Pose {
+    double x = 0, y = 0, heading = 0;
+};
+
+class World {
+public:
+    World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed);
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    // Advances physics by dt under the motor command (powers -100..100).
+    void step(double dt, const MotorCommand& cmd);
+    // What the sensors read now.
+    Readings sense();
+
+    Pose pose() const;
+    double battery_mv() const { return battery_mv_; }
+    double wheel_speed_left() const { return wheel_l_; }  // dm/s
+    double wheel_speed_right() const { return wheel_r_; }
+    double gripper() const { return gripper_; }            // 0 open .. 1 closed
+    int held_object() const { return held_; }              // index, -1 if none
+    std::size_t object_count() const { return objects_.size(); }
+    Vec object(std::size_t i) const;
+    // The robot's body corners are all outside the line's outer edge.
+    bool escaped() const;
+    const Arena& arena() const { return arena_; }
+
+private:
+    Vec to_world(double bx, double by) const;
+    bool in_jaws(Vec p) const;
+    double floor_light_at(Vec p) const;
+    void drive(double dt);
+
+    Arena arena_;
+    RobotSpec spec_;
+    Rng noise_;
+    std::unique_ptr<b2World> world_;
+    b2Body* ground_ = nullptr;
+    b2Body* robot_ = nullptr;
+    std::vector<b2Body*> objects_;
+    std::vector<b2Fixture*> bumpers_;
+    b2Joint* grip_ = nullptr;
+    int held_ = -1;
+    double wheel_l_ = 0, wheel_r_ = 0; // actual wheel rim speeds
+    double target_l_ = 0, target_r_ = 0;
+    double gripper_ = 0;
+    double battery_mv_ = 0;
+};
+
+// Gaussian noise from the project's own generator (Box-Muller), so runs are
+// identical on every standard library.
+double gaussian(Rng& r, double sd);
+
+} // namespace forager::sim

@@ -1,0 +1,37 @@
+// forager sim: one mission in the Box2D arena, driven by the real controller.
+#include <iostream>
+
+#include "cli/atomic_file.hpp"
+#include "cli/commands.hpp"
+#include "sim/mission.hpp"
+#include "sim/report.hpp"
+
+namespace forager::cli {
+
+Run add_sim(CLI::App& app) {
+    auto* cmd = app.add_subcommand("sim", "simulate one mission in the Box2D arena and report it beside Table 2");
+    struct Opts {
+        sim::MissionOptions mission;
+        std::uint64_t seed = 1;
+        std::string json;
+    };
+    auto o = std::make_shared<Opts>();
+    add_chart_option(*cmd, o->mission.chart);
+    cmd->add_option("--seed", o->seed, "arena layout, wandering and sensor noise")->capture_default_str();
+    cmd->add_option("--duration", o->mission.duration_s, "simulated seconds at most")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--trace", o->mission.trace_csv, "write one CSV row per control tick to FILE");
+    cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
+    return [cmd, o]() -> int {
+        if (!cmd->parsed()) return -1;
+        Params params;
+        params.seed = o->seed;
+        const sim::MissionResult r = sim::run_mission(sim::default_arena(o->seed), params, sim::RobotSpec{}, o->mission);
+        if (!o->json.empty()) write_file_atomic(o->json, sim::report_json(r).dump(2) + "\n");
+        std::cout << sim::format_report(r);
+        return 0;
+    };
+}
+
+} // namespace forager::cli
