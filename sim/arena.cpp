@@ -1,16 +1,21 @@
 #include "sim/arena.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/rng.hpp"
 
 namespace forager::sim {
 
-bool inside(const Arena& a, Vec p, double margin) {
-    const double ix = a.width / 2 - a.line_width / 2 - margin;
-    const double iy = a.height / 2 - a.line_width / 2 - margin;
-    return std::abs(p.x) <= ix && std::abs(p.y) <= iy;
+double line_distance(const Arena& a, Vec p) {
+    // Signed distance to a rounded rectangle.
+    const double r = a.corner_radius;
+    const double qx = std::abs(p.x) - (a.width / 2 - r);
+    const double qy = std::abs(p.y) - (a.height / 2 - r);
+    return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0) - r;
 }
+
+bool inside(const Arena& a, Vec p, double margin) { return line_distance(a, p) <= -(a.line_width / 2 + margin); }
 
 namespace {
 double uniform(Rng& r, double lo, double hi) {

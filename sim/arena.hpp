@@ -24,6 +24,7 @@ struct Arena {
     double width = 18.0;     // 1.8 m: the paper's figures are lost; a table-top area
     double height = 12.0;    // 1.2 m
     double line_width = 0.2; // 2 cm of black tape
+    double corner_radius = 2.0; // rounded corners, 20 cm: a front-sensor P-follower cannot take a square one
     // The hive stands on the middle of the bottom line: a robot following the
     // line (keeping it on its right, so anticlockwise) meets it head on.
     Box hive{{0.0, -6.0}, 0.75, 0.75};
@@ -37,6 +38,9 @@ struct Arena {
 // The paper's mission: one 2 x 2 dm obstacle and nine objects placed at random
 // from `seed`, never overlapping each other, the hive or the start, inside the line.
 Arena default_arena(std::uint64_t seed);
+
+// Signed distance from p to the line's centre (negative inside the area).
+double line_distance(const Arena& a, Vec p);
 
 // Whether p lies inside the search area, `margin` away from the line's inner edge.
 bool inside(const Arena& a, Vec p, double margin);

@@ -116,10 +116,7 @@ bool World::in_jaws(Vec p) const {
 }
 
 double World::floor_light_at(Vec p) const {
-    // Distance to the line's centre, which runs along the arena rectangle.
-    const double dx = std::abs(p.x) - arena_.width / 2;
-    const double dy = std::abs(p.y) - arena_.height / 2;
-    const double d = (dx < 0 && dy < 0) ? std::min(-dx, -dy) : std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+    const double d = std::abs(line_distance(arena_, p));
     const double t = std::clamp((d - arena_.line_width / 2) / (2 * kBlend) + 0.5, 0.0, 1.0);
     return kBlack + (kWhite - kBlack) * t;
 }
