@@ -1,4 +1,6 @@
 // forager sim: one mission in the Box2D arena, driven by the real controller.
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/atomic_file.hpp"
@@ -17,10 +19,19 @@ Run add_sim(CLI::App& app) {
     };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->mission.chart);
-    cmd->add_option("--seed", o->seed, "arena layout, wandering and sensor noise")->capture_default_str();
-    cmd->add_option("--duration", o->mission.duration_s, "simulated seconds at most")
-        ->check(CLI::PositiveNumber)
+    cmd->add_option("--seed", o->seed, "arena layout, wandering and sensor noise")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    // CLI11's number checks let NaN through: a duration must be finite and positive.
+    const CLI::Validator seconds(
+        [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            return (end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0) ? ""
+                                                                                   : "must be a finite number of seconds > 0";
+        },
+        "SECONDS");
+    cmd->add_option("--duration", o->mission.duration_s, "simulated seconds at most")->check(seconds)->capture_default_str();
     cmd->add_option("--trace", o->mission.trace_csv, "write one CSV row per control tick to FILE");
     cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
     return [cmd, o]() -> int {

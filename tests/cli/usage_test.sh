@@ -55,4 +55,14 @@ usage dot --chart fixed --highlight "$trace"
 grep -q "not 'fixed'" "$tmp/err" || fail "trace of another chart: $(cat "$tmp/err")"
 usage dot --chart paper --highlight "$tmp/missing.json"
 usage check --chart paper --trace-dir /proc/forbidden
+# sim: bad numbers are refused by name; an unwritable trace leaves nothing.
+usage sim --duration nan
+grep -q "duration" "$tmp/err" || fail "sim --duration nan: not named"
+usage sim --duration -5
+usage sim --seed -3
+usage sim --duration 5 --trace "$tmp/no/such/t.csv"
+"$forager" sim --chart paper --seed 2 --duration 5 --trace "$tmp/t.csv" --json "$tmp/s.json" >"$tmp/sim.txt" || fail "sim"
+grep -q "paper (Table 2)" "$tmp/sim.txt" || fail "sim report"
+[ "$(head -c 2 "$tmp/t.csv")" = "t," ] || fail "sim --trace"
+grep -q '"chart": "paper"' "$tmp/s.json" || fail "sim --json"
 echo "cli usage: ok"
