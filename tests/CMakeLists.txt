@@ -9,6 +9,7 @@ add_executable(forager_tests
   controller_test.cpp
   dot_test.cpp
   mutation_test.cpp
+  mutation_more_test.cpp
   replay_test.cpp)
 target_link_libraries(forager_tests PRIVATE forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
 target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:forager>")
