@@ -1,6 +1,8 @@
 // Times `forager check` (in process, and end to end as a command) beside
 // SPIN's pipeline on the exported model, same machine, same run.
 //   build/release/check_bench [path/to/forager]
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -40,7 +42,7 @@ void sh(const std::string& cmd) {
 
 int main(int argc, char** argv) {
     const std::string forager = argc > 1 ? argv[1] : (fs::path(argv[0]).parent_path() / "forager").string();
-    const fs::path dir = fs::temp_directory_path() / "forager_check_bench";
+    const fs::path dir = fs::temp_directory_path() / ("forager_check_bench_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string cd = "cd '" + dir.string() + "' && ";
     std::printf("%-6s %14s %16s %18s %20s %8s %8s\n", "chart", "check in-proc", "forager check", "SPIN -l pipeline",

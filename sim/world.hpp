@@ -33,14 +33,11 @@ public:
     Pose pose() const;
     double battery_mv() const { return battery_mv_; }
     double wheel_speed_left() const { return wheel_l_; }  // dm/s
-    double wheel_speed_right() const { return wheel_r_; }
-    double gripper() const { return gripper_; }            // 0 open .. 1 closed
     int held_object() const { return held_; }              // index, -1 if none
     std::size_t object_count() const { return objects_.size(); }
     Vec object(std::size_t i) const;
     // The robot's body corners are all outside the line's outer edge.
     bool escaped() const;
-    const Arena& arena() const { return arena_; }
 
 private:
     Vec to_world(double bx, double by) const;

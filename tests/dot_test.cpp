@@ -1,5 +1,6 @@
 // The DOT drawing of each chart is accepted by Graphviz and names every state.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +18,7 @@ INSTANTIATE_TEST_SUITE_P(Charts, DotOf, ::testing::Values("paper", "fixed"));
 TEST_P(DotOf, GraphvizRendersItWithEveryState) {
     const auto chart = make_chart(GetParam());
     const ChartGraph& g = chart->graph();
-    const auto dir = std::filesystem::temp_directory_path() / ("forager_dot_" + GetParam());
+    const auto dir = std::filesystem::temp_directory_path() / ("forager_dot_" + GetParam() + "_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto dot = dir / "chart.dot";
     const auto svg = dir / "chart.svg";
@@ -30,6 +31,7 @@ TEST_P(DotOf, GraphvizRendersItWithEveryState) {
     for (std::size_t i = 1; i < g.states.size(); ++i)
         EXPECT_NE(s.find(">" + g.states[i].name + "</text>"), std::string::npos) << g.states[i].path;
     for (const auto& n : g.named) EXPECT_NE(s.find(n.name + " = "), std::string::npos) << n.name;
+    std::filesystem::remove_all(dir);
 }
 
 TEST(Dot, HighlightColoursTheGivenRows) {

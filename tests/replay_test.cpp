@@ -2,6 +2,7 @@
 // test case: fed to a fresh copy of the chart it fires the same rows and
 // reaches the same states (a lasso's cycle comes back to where it started).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,7 +20,7 @@ class Replay : public ::testing::TestWithParam<std::string> {};
 INSTANTIATE_TEST_SUITE_P(Charts, Replay, ::testing::Values("paper", "fixed"));
 
 TEST_P(Replay, EveryTraceTheCommandWritesReplays) {
-    const fs::path dir = fs::temp_directory_path() / ("forager_traces_" + GetParam());
+    const fs::path dir = fs::temp_directory_path() / ("forager_traces_" + GetParam() + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     const std::string cmd = std::string(FORAGER_BIN) + " check --chart " + GetParam() + " --trace-dir '" +
                             dir.string() + "' >/dev/null";
@@ -42,6 +43,7 @@ TEST_P(Replay, EveryTraceTheCommandWritesReplays) {
         ++replayed;
     }
     EXPECT_EQ(replayed, with_trace);
+    fs::remove_all(dir);
     if (GetParam() == "paper") {
         EXPECT_GT(replayed, 10u);
     }

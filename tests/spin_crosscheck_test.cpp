@@ -1,6 +1,7 @@
 // SPIN's verdicts on the exported Promela model equal forager's, check by
 // check, on both charts. Needs Debian's spin and a C compiler (setup.sh).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -27,12 +28,18 @@ struct Pan {
 
 class Spin {
 public:
-    explicit Spin(const std::string& chart) : dir_(fs::temp_directory_path() / ("forager_spin_" + chart)) {
+    explicit Spin(const std::string& chart) : dir_(fs::temp_directory_path() / ("forager_spin_" + chart + "_" + std::to_string(::getpid()))) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         chart_ = make_chart(chart);
         std::ofstream(dir_ / "model.pml") << verify::to_promela(chart_->graph());
     }
+    ~Spin() {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    Spin(const Spin&) = delete;
+    Spin& operator=(const Spin&) = delete;
     const Chart& chart() const { return *chart_; }
 
     // spin -a [-Dflag] model.pml && cc [-DNP] -o pan pan.c && ./pan ARGS

@@ -103,9 +103,4 @@ ChartFacts::ChartFacts(const ChartGraph& graph) : g(graph) {
     }
 }
 
-std::string ChartFacts::row_label(int row) const {
-    const auto& r = g.rows[static_cast<std::size_t>(row)];
-    return "'" + r.guard + "'";
-}
-
 } // namespace forager::verify

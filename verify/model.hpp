@@ -54,8 +54,6 @@ struct ChartFacts {
     Phase phase(int state) const { return g.states[static_cast<std::size_t>(state)].phase; }
     Mission mission(int state) const { return g.states[static_cast<std::size_t>(state)].mission; }
     const std::string& path(int state) const { return g.states[static_cast<std::size_t>(state)].path; }
-    // How a row is named in a report: "N3: obj && N3", or its guard alone.
-    std::string row_label(int row) const;
 };
 
 } // namespace forager::verify
