@@ -12,10 +12,24 @@ template <class Neg> using R = Ref<Neg>;
 // Delivered objects press the bumper at home: there a touch is not the obstacle.
 using obstacle = all<touch, no<hive>>;
 
+// Avoid Edges and Avoid Obstacle are two submachines (the paper names two
+// behaviors): backing away from the line, the line itself must not end the
+// backoff; backing away from an obstacle, a line behind the robot must.
 // `Extra...`: conjuncts added while searching (battery low leaves at once).
 template <class... Extra>
-struct Avoid_ : Machine<Avoid_<Extra...>> {
-    static constexpr const char* name = "Avoid";
+struct AvoidEdges_ : Machine<AvoidEdges_<Extra...>> {
+    static constexpr const char* name = "AvoidEdges";
+    using initial_state = Backoff;
+    struct transition_table : boost::mpl::vector<
+        //  source    target   guard
+        Go< Backoff,  Turn,    all<backoff_done, Extra...> >,
+        Go< Turn,     Backoff, all<obstacle, no<edge>, Extra...> >
+    > {};
+};
+
+template <class... Extra>
+struct AvoidObstacle_ : Machine<AvoidObstacle_<Extra...>> {
+    static constexpr const char* name = "AvoidObstacle";
     using initial_state = Backoff;
     struct transition_table : boost::mpl::vector<
         //  source    target   guard
@@ -26,8 +40,9 @@ struct Avoid_ : Machine<Avoid_<Extra...>> {
         Go< Turn,     Backoff, all<obstacle, no<edge>, Extra...> >
     > {};
 };
-using Avoid = Sub<Avoid_<no<batt_low>>>; // while searching
-using ReturnAvoid = Sub<Avoid_<>>;       // on the way home
+using AvoidEdges = Sub<AvoidEdges_<no<batt_low>>>;       // while searching
+using AvoidObstacle = Sub<AvoidObstacle_<no<batt_low>>>; // while searching
+using ReturnAvoid = Sub<AvoidObstacle_<>>;               // on the way home
 using ExitHome = Sub<ExitHome_<no<batt_low>>>;
 
 struct Search_ : Machine<Search_> {
@@ -36,8 +51,10 @@ struct Search_ : Machine<Search_> {
     using initial_state = Wander;
     struct transition_table : boost::mpl::vector<
         //  source   target   guard
-        Go< Wander,  Avoid,   all<R<N::N2>, any<edge, obstacle>, no<batt_low>> >,
-        Go< Avoid,   Wander,  all<turn_done, no<batt_low>> >
+        Go< Wander,         AvoidEdges,    all<R<N::N2>, edge, no<batt_low>> >,
+        Go< Wander,         AvoidObstacle, all<R<N::N2>, obstacle, no<edge>, no<batt_low>> >,
+        Go< AvoidEdges,     Wander,        all<turn_done, no<batt_low>> >,
+        Go< AvoidObstacle,  Wander,        all<turn_done, no<batt_low>> >
     > {};
 };
 using Search = Sub<Search_>;

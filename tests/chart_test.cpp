@@ -24,10 +24,16 @@ TEST_P(EachChart, GraphIsATreeWithUniquePaths) {
             EXPECT_GE(s.initial_child, 0) << s.path;
         }
     }
-    for (const char* p : {"Search/Wander", "Search/Avoid/Backoff", "Search/Avoid/Turn", "Grasp", "Return/Straight",
-                          "Return/EdgeFollow", "Release", "ExitHome/Backoff", "ExitHome/Turn", "Night/Rest",
-                          "Night/Return/EdgeFollow", "BatteryLow/Stopped"})
+    const std::string edge_avoid = GetParam() == "paper" ? "Search/Avoid" : "Search/AvoidEdges";
+    for (const std::string& p : {std::string("Search/Wander"), edge_avoid + "/Backoff", edge_avoid + "/Turn",
+                                 std::string("Grasp"), std::string("Return/Straight"), std::string("Return/EdgeFollow"),
+                                 std::string("Release"), std::string("ExitHome/Backoff"), std::string("ExitHome/Turn"),
+                                 std::string("Night/Rest"), std::string("Night/Return/EdgeFollow"),
+                                 std::string("BatteryLow/Stopped")})
         EXPECT_GE(g.find_state(p), 0) << p;
+    if (GetParam() == "fixed") {
+        EXPECT_GE(g.find_state("Search/AvoidObstacle/Backoff"), 0);
+    }
 }
 
 TEST_P(EachChart, RowsComeFromTheTableWithTheirGuards) {
@@ -56,7 +62,7 @@ TEST_P(EachChart, StepReportsTheRowThatFired) {
     ASSERT_GE(row, 0);
     const auto& r = chart->graph().rows[static_cast<std::size_t>(row)];
     EXPECT_EQ(chart->graph().states[static_cast<std::size_t>(r.source)].path, "Search/Wander");
-    EXPECT_EQ(chart->active_path(), "Search/Avoid/Backoff");
+    EXPECT_EQ(chart->active_path(), (GetParam() == "paper" ? "Search/Avoid" : "Search/AvoidEdges") + std::string("/Backoff"));
     EXPECT_EQ(chart->active().depth, 3);
 }
 

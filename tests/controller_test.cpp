@@ -70,11 +70,12 @@ TEST_P(BothCharts, EdgeWhileWanderingAvoidsThenWanders) {
     Drive d(GetParam());
     d.run(1.0, field());
     d.tick(field().line());
-    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Backoff");
+    const std::string avoid = forager::testing::edge_avoid(GetParam());
+    EXPECT_EQ(d.c.state_path(), avoid + "/Backoff");
     EXPECT_STREQ(d.c.behavior(), "Avoid Edges");
     EXPECT_EQ(d.c.last_negotiator(), "N2");
-    EXPECT_NEAR(d.time_in("Search/Avoid/Backoff", field()), 3.0, 0.05);
-    EXPECT_NEAR(d.time_in("Search/Avoid/Turn", field()), 1.0, 0.05);
+    EXPECT_NEAR(d.time_in(avoid + "/Backoff", field()), 3.0, 0.05);
+    EXPECT_NEAR(d.time_in(avoid + "/Turn", field()), 1.0, 0.05);
     EXPECT_EQ(d.c.state_path(), "Search/Wander");
 }
 
@@ -82,7 +83,7 @@ TEST_P(BothCharts, TouchWhileWanderingAvoidsTheObstacle) {
     Drive d(GetParam());
     d.run(1.0, field());
     d.tick(field().touch());
-    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Backoff");
+    EXPECT_EQ(d.c.state_path(), forager::testing::obstacle_avoid(GetParam()) + "/Backoff");
     EXPECT_STREQ(d.c.behavior(), "Avoid Obstacle");
     d.run(0.1, field());
     EXPECT_EQ(d.last, (MotorCommand{-30, -30, 0}));
@@ -164,13 +165,24 @@ TEST(FixedChart, LeavesACrowdedHomeArea) {
     EXPECT_EQ(d.c.state_path(), "Search/Wander") << "delivered objects are neither obstacle nor new stuff";
 }
 
-TEST(FixedChart, EdgeDuringBackoffEndsTheBackoff) {
+TEST(FixedChart, EdgeDuringAnObstacleBackoffEndsTheBackoff) {
     Drive d("fixed");
     d.run(1.0, field());
     d.tick(field().touch());
     d.run(1.0, field());
     d.tick(field().line());
-    EXPECT_EQ(d.c.state_path(), "Search/Avoid/Turn");
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidObstacle/Turn");
+}
+
+TEST(FixedChart, TheLineItselfDoesNotCutShortTheBackoffFromIt) {
+    // Still on the line for the first half second of backing away from it.
+    Drive d("fixed");
+    d.run(1.0, field());
+    d.tick(field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff");
+    d.run(0.5, field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff");
+    EXPECT_NEAR(d.time_in("Search/AvoidEdges/Backoff", field()), 2.5, 0.05);
 }
 
 // --- paper: what the literal reading does ---

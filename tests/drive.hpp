@@ -22,6 +22,13 @@ struct World {
     World& battery(double mv) { r.battery_mv = mv; return *this; }
 };
 
+// The avoid submachines by chart: `paper` has one Avoid for edges and the
+// obstacle alike, `fixed` one for each (docs/fixed-chart.md).
+inline std::string edge_avoid(const std::string& chart) { return chart == "paper" ? "Search/Avoid" : "Search/AvoidEdges"; }
+inline std::string obstacle_avoid(const std::string& chart) {
+    return chart == "paper" ? "Search/Avoid" : "Search/AvoidObstacle";
+}
+
 struct Drive {
     explicit Drive(const std::string& chart, Params p = {}) : c(make_chart(chart), p) {}
     Controller c;
