@@ -39,6 +39,23 @@ struct ExitHome_ : Machine<ExitHome_<Extra...>> {
     > {};
 };
 
+// Scan for Hive: straight to the black line (`LineSeen`), then edge following;
+// `Avoid` when `Bumped` on the way. The Return at the top level carries an object.
+template <class Avoid, class LineSeen, class Bumped>
+struct Return_ : Machine<Return_<Avoid, LineSeen, Bumped>> {
+    static constexpr const char* name = "Return";
+    static constexpr Mission mission = Mission::CollectObject; // when carrying
+    static constexpr bool heads_home = true;
+    using initial_state = Straight;
+    struct transition_table : boost::mpl::vector<
+        //  source      target      guard
+        Go< Straight,   EdgeFollow, LineSeen >,
+        Go< Straight,   Avoid,      Bumped >,
+        Go< EdgeFollow, Avoid,      Bumped >,
+        Go< Avoid,      Straight,   turn_done >
+    > {};
+};
+
 // Night time: return home (by the chart's own Return), then rest when `RestWhen`.
 template <class Return, class RestWhen>
 struct Night_ : Machine<Night_<Return, RestWhen>> {

@@ -59,20 +59,7 @@ struct Search_ : Machine<Search_> {
 };
 using Search = Sub<Search_>;
 
-struct Return_ : Machine<Return_> {
-    static constexpr const char* name = "Return";
-    static constexpr Mission mission = Mission::CollectObject; // when carrying
-    static constexpr bool heads_home = true;
-    using initial_state = Straight;
-    struct transition_table : boost::mpl::vector<
-        //  source      target      guard
-        Go< Straight,   EdgeFollow, all<edge, no<obstacle>> >,
-        Go< Straight,   ReturnAvoid, all<obstacle, R<N::N7>> >,
-        Go< EdgeFollow, ReturnAvoid, all<obstacle, R<N::N7>> >,
-        Go< ReturnAvoid, Straight,  turn_done >
-    > {};
-};
-using Return = Sub<Return_>;
+using Return = Sub<Return_<ReturnAvoid, all<edge, no<obstacle>>, all<obstacle, R<N::N7>>>>;
 
 using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;

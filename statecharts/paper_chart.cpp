@@ -39,22 +39,8 @@ struct Search_ : Machine<Search_> {
 };
 using Search = Sub<Search_>;
 
-// Scan for Hive: straight to the black line, then edge following; Avoid
-// Obstacle on the way (Return to Hive includes it, section 2).
-struct Return_ : Machine<Return_> {
-    static constexpr const char* name = "Return";
-    static constexpr Mission mission = Mission::CollectObject; // when carrying
-    static constexpr bool heads_home = true;
-    using initial_state = Straight;
-    struct transition_table : boost::mpl::vector<
-        //  source      target      guard
-        Go< Straight,   EdgeFollow, edge >,
-        Go< Straight,   Avoid,      all<touch, R<N::N7>> >,
-        Go< EdgeFollow, Avoid,      all<touch, R<N::N7>> >,
-        Go< Avoid,      Straight,   turn_done >
-    > {};
-};
-using Return = Sub<Return_>;
+// Return to Hive includes Avoid Obstacle on the way (section 2).
+using Return = Sub<Return_<Avoid, edge, all<touch, R<N::N7>>>>;
 
 using Night = Sub<Night_<Return, R<N::paper::N8>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
