@@ -35,6 +35,15 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     res.objects = static_cast<int>(world.object_count());
 
     std::ofstream trace;
+    // The trace is written beside its name and renamed at the end; if the run
+    // throws (a bad reading), the partial file goes.
+    struct Partial {
+        std::string path;
+        bool done = false;
+        ~Partial() {
+            if (!done && !path.empty()) std::remove(path.c_str());
+        }
+    } partial{opt.trace_csv.empty() ? "" : opt.trace_csv + ".tmp"};
     if (!opt.trace_csv.empty()) {
         trace.open(opt.trace_csv + ".tmp", std::ios::trunc);
         if (!trace) throw std::runtime_error("cannot write trace '" + opt.trace_csv + "'");
@@ -45,7 +54,8 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     double last_delivery = 0;
     int held_before = -1;
     bool resting_before = false;
-    std::deque<std::pair<double, Vec>> recent; // (t, position) while not resting
+    std::deque<std::pair<double, Vec>> recent; // (t, position) while not resting, once a second
+    double next_sample = 0;
     MotorCommand cmd;
     double next_control = 0;
     double t = 0;
@@ -72,12 +82,14 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             if (path.find("Stopped") != std::string::npos && !res.has("battery-stop"))
                 res.failures.push_back({"battery-stop", t, p.x, p.y});
             // Stuck: confined to a small region, without a delivery, while not resting.
-            if (!resting) {
+            // Positions are sampled once a second: the check stays off the per-tick path.
+            if (!resting && t >= next_sample && !res.has("stuck")) {
+                next_sample = t + 1.0;
                 recent.push_back({t, {p.x, p.y}});
-                while (!recent.empty() && recent.front().first < t - opt.stuck_window_s) recent.pop_front();
+                while (recent.front().first < t - opt.stuck_window_s) recent.pop_front();
                 bool confined = t - last_delivery >= opt.stuck_window_s && recent.front().first <= t - opt.stuck_window_s + 1;
                 for (const auto& q : recent) confined = confined && dist(q.second, recent.front().second) < opt.stuck_radius;
-                if (confined && !res.has("stuck")) res.failures.push_back({"stuck", t, p.x, p.y});
+                if (confined) res.failures.push_back({"stuck", t, p.x, p.y});
             }
         }
         world.step(opt.physics_dt, cmd);
@@ -112,6 +124,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         trace.close();
         if (!trace || std::rename((opt.trace_csv + ".tmp").c_str(), opt.trace_csv.c_str()) != 0)
             throw std::runtime_error("cannot write trace '" + opt.trace_csv + "'");
+        partial.done = true;
     }
     return res;
 }
