@@ -12,6 +12,9 @@ add_executable(forager_tests
   mutation_more_test.cpp
   replay_test.cpp)
 target_link_libraries(forager_tests PRIVATE forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
+# Each mutation variant is a whole Boost.MSM machine: with debug info one file
+# needs 21 GB and 6 minutes to compile under ASan (1.4 GB and 36 s without).
+set_source_files_properties(mutation_test.cpp mutation_more_test.cpp PROPERTIES COMPILE_OPTIONS "-g0")
 target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:forager>")
 add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
