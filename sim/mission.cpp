@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/controller.hpp"
+#include "core/trace_csv.hpp"
 #include "sim/world.hpp"
 #include "statecharts/chart.hpp"
 
@@ -47,7 +48,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     if (!opt.trace_csv.empty()) {
         trace.open(opt.trace_csv + ".tmp", std::ios::trunc);
         if (!trace) throw std::runtime_error("cannot write trace '" + opt.trace_csv + "'");
-        trace << "t,x,y,heading,floor_light,gripper_light,ultrasonic_cm,touch,battery_mv,predicates,state,left,right,gripper\n";
+        trace << trace_csv_header();
     }
 
     std::set<int> home;          // objects delivered so far
@@ -60,7 +61,6 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     double next_control = 0;
     double t = 0;
     Vec last{arena.robot_start};
-    char line[256];
     while (t < opt.duration_s) {
         if (t + 1e-9 >= next_control) {
             const Readings r = world.sense();
@@ -69,12 +69,8 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             const std::string& path = controller.state_path();
             res.time_in[top_of(path)] += opt.control_dt;
             const Pose p = world.pose();
-            if (trace.is_open()) {
-                std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%.1f,", t, p.x, p.y, p.heading,
-                              r.floor_light, r.gripper_light, r.ultrasonic_cm, r.touch ? 1 : 0, r.battery_mv);
-                trace << line << to_string(controller.predicates()) << ',' << path << ',' << cmd.left << ','
-                      << cmd.right << ',' << cmd.gripper << '\n';
-            }
+            if (trace.is_open())
+                write_trace_row(trace, {t, TracePose{p.x, p.y, p.heading}, r, controller.predicates(), path, cmd});
             const bool resting = controller.clocks().phase == Phase::Rest || controller.clocks().phase == Phase::Stopped;
             if (resting && !resting_before && controller.clocks().phase == Phase::Rest) ++res.rests;
             if (!resting && resting_before && controller.clocks().phase != Phase::Stopped) ++res.work_cycles;

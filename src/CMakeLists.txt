@@ -6,7 +6,8 @@ add_library(forager_core STATIC
   core/predicates.cpp
   core/behaviors/general.cpp
   core/behaviors/advanced.cpp
-  core/controller.cpp)
+  core/controller.cpp
+  core/trace_csv.cpp)
 target_include_directories(forager_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_core PRIVATE forager_warnings)
 
