@@ -29,7 +29,7 @@ Arena default_arena(std::uint64_t seed) {
     Rng r = Rng::seeded(seed, 100);
     const Vec hive = a.hive.center;
     auto clear = [&](Vec p, double need) {
-        if (gap(p, hive) < need + 2.5 || gap(p, a.robot_start) < need + 1.5) return false;
+        if (gap(p, hive) < need + a.home_radius || gap(p, a.robot_start) < need + 1.5) return false;
         for (const auto& o : a.obstacles)
             if (gap(p, o.center) < need + 1.6) return false;
         for (const auto& o : a.objects)

@@ -17,6 +17,7 @@ struct Box {
     Vec center;
     double half_w = 1;
     double half_h = 1;
+    double height = 1; // dm: the ultrasonic beam passes over boxes lower than RobotSpec::us_beam_height
 };
 
 struct Arena {
@@ -25,14 +26,18 @@ struct Arena {
     double height = 12.0;    // 1.2 m
     double line_width = 0.2; // 2 cm of black tape
     double corner_radius = 2.0; // rounded corners, 20 cm: a front-sensor P-follower cannot take a square one
-    // The hive stands on the middle of the bottom line: a robot following the
-    // line (keeping it on its right, so anticlockwise) meets it head on.
-    Box hive{{0.0, -6.0}, 0.75, 0.75};
+    // The hive stands in the bottom-right corner, over the line: a robot
+    // following the line either way meets it, and backing out of the home area
+    // (3 s at power 30, 45 cm) along the line stays inside (docs/simulator.md).
+    Box hive{{8.7, -5.7}, 0.75, 0.75, 3.0}; // 30 cm tall: the ultrasonic sees it
+    // Objects released this close to the hive's centre are delivered: the
+    // robot releases when its ultrasonic reads < 50 cm, its jaws ahead of it.
+    double home_radius = 7.0;
     std::vector<Box> obstacles;
     std::vector<Vec> objects;    // stuff objects (cylinders)
     double object_radius = 0.25; // 5 cm across
-    Vec robot_start{0.0, -3.5};  // in the home area, facing into the search area
-    double robot_heading = 1.5707963267948966;
+    Vec robot_start{6.0, -3.5};  // in the home area, facing into the search area
+    double robot_heading = 2.6179938779914944; // 150 degrees
 };
 
 // The paper's mission: one 2 x 2 dm obstacle and nine objects placed at random

@@ -59,6 +59,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     double next_sample = 0;
     MotorCommand cmd;
     double next_control = 0;
+    double outside_since = -1; // when the robot was last seen leaving the area
     double t = 0;
     Vec last{arena.robot_start};
     while (t < opt.duration_s) {
@@ -97,7 +98,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         const int held = world.held_object();
         if (held >= 0 && held_before < 0 && home.count(held)) res.failures.push_back({"re-collected", t, p.x, p.y});
         if (held < 0 && held_before >= 0) {
-            if (dist(world.object(static_cast<std::size_t>(held_before)), arena.hive.center) < opt.home_radius) {
+            if (dist(world.object(static_cast<std::size_t>(held_before)), arena.hive.center) < arena.home_radius) {
                 if (home.insert(held_before).second) {
                     res.collection_s.push_back(t - last_delivery);
                     last_delivery = t;
@@ -107,8 +108,12 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             }
         }
         held_before = held;
-        if (world.escaped()) {
-            res.failures.push_back({"escaped", t, p.x, p.y});
+        if (!world.escaped()) {
+            outside_since = -1;
+        } else if (outside_since < 0) {
+            outside_since = t;
+        } else if (t - outside_since >= opt.escape_grace_s) {
+            res.failures.push_back({"escaped", outside_since, p.x, p.y});
             break;
         }
         if (static_cast<int>(home.size()) == res.objects) break; // mission complete

@@ -18,7 +18,10 @@ struct MissionOptions {
     double control_dt = 0.02;      // 50 Hz control ticks
     double stuck_window_s = 90;    // stuck: no delivery while confined for this long ...
     double stuck_radius = 4.0;     // ... within this radius (dm), not resting
-    double home_radius = 3.5;      // an object released this close to the hive is delivered
+    // escaped: wholly outside the line for this long. An edge follower that
+    // overshoots a 2 cm line head-on swings out and back within a second;
+    // leaving the area is staying out.
+    double escape_grace_s = 2.0;
     std::string trace_csv;         // one row per control tick, if set
 };
 

@@ -18,6 +18,9 @@ struct RobotSpec {
     double jaws_half_width = 0.45; // ... 9 cm wide
     double bumper_depth = 0.2;     // touch bumpers at the front corners, beside the jaws
     double us_half_angle_deg = 10; // ultrasonic cone
+    // The ultrasonic looks slightly upward (paper, section 4): it sees the tall
+    // hive, not the low obstacle, so "< 50 cm" means the hive.
+    double us_beam_height = 1.5;
     int us_rays = 5;
     double gripper_close_s = 0.8;  // full close at gripper power 50
     // Noise (standard deviations), drawn from the mission's seed.

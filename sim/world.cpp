@@ -12,7 +12,8 @@ constexpr double kWhite = 75.0;    // ... on the white floor
 constexpr double kBlend = 0.05;    // half a centimetre of grey at the line's edge
 
 // What a fixture is, in its user data.
-enum Kind : std::uintptr_t { kNone, kRobot, kBumper, kObstacle, kHive, kObjectBase = 100 };
+// Tall boxes (the hive, or an obstacle a scenario makes tall) echo the ultrasonic.
+enum Kind : std::uintptr_t { kNone, kRobot, kBumper, kObstacle, kTallObstacle, kHive, kObjectBase = 100 };
 
 std::uintptr_t kind_of(const b2Fixture* f) { return const_cast<b2Fixture*>(f)->GetUserData().pointer; } // Box2D 2.4 has no const accessor
 
@@ -35,7 +36,7 @@ struct SonarRay : b2RayCastCallback {
     float fraction = 1.0f;
     float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
         const auto k = kind_of(f);
-        if (k != kHive && k != kObstacle) return -1.0f;
+        if (k != kHive && k != kTallObstacle) return -1.0f;
         fraction = std::min(fraction, frac);
         return frac;
     }
@@ -55,7 +56,8 @@ World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
     b2BodyDef ground_def;
     ground_ = world_->CreateBody(&ground_def);
     add_box(ground_, arena.hive.half_w, arena.hive.half_h, arena.hive.center, kHive, false, 0);
-    for (const Box& o : arena.obstacles) add_box(ground_, o.half_w, o.half_h, o.center, kObstacle, false, 0);
+    for (const Box& o : arena.obstacles)
+        add_box(ground_, o.half_w, o.half_h, o.center, o.height >= spec.us_beam_height ? kTallObstacle : kObstacle, false, 0);
 
     for (std::size_t i = 0; i < arena.objects.size(); ++i) {
         b2BodyDef def;

@@ -63,11 +63,24 @@ TEST(SimSensors, FloorLightIsBlackOnTheLineWhiteBesideGreyAtTheEdge) {
 }
 
 TEST(SimSensors, UltrasonicMeasuresTheHive) {
-    // Sensor at the front (9 cm ahead); the hive's top face is at y = -5.25 dm.
-    World w(empty_arena({3.0, -3.0}, -kPi / 2), quiet(), 1);
+    // Sensor at the front (9 cm ahead), facing south; the hive (corner, centre
+    // (8.7, -5.7), half 0.75) has its top face at y = -4.95 dm.
+    World w(empty_arena({3.0, -2.0}, -kPi / 2), quiet(), 1);
     EXPECT_DOUBLE_EQ(w.sense().ultrasonic_cm, 255.0) << "nothing ahead";
-    World h(empty_arena({0.0, -3.0}, -kPi / 2), quiet(), 1);
-    EXPECT_NEAR(h.sense().ultrasonic_cm, (5.25 - 3.0 - 0.9) * 10, 0.5);
+    World h(empty_arena({8.7, -2.0}, -kPi / 2), quiet(), 1);
+    EXPECT_NEAR(h.sense().ultrasonic_cm, (4.95 - 2.0 - 0.9) * 10, 0.5);
+}
+
+TEST(SimSensors, UltrasonicPassesOverALowObstacleAndSeesATallOne) {
+    // The beam looks slightly upward (paper, section 4): a 10 cm obstacle is
+    // not the hive; a 30 cm one echoes. Obstacle face at y = 1.0, robot front at 0.
+    Arena a = empty_arena({0.0, -0.9}, kPi / 2);
+    a.obstacles = {{{0.0, 2.0}, 1.0, 1.0, 1.0}};
+    World low(a, quiet(), 1);
+    EXPECT_DOUBLE_EQ(low.sense().ultrasonic_cm, 255.0);
+    a.obstacles[0].height = 3.0;
+    World tall(a, quiet(), 1);
+    EXPECT_NEAR(tall.sense().ultrasonic_cm, 10.0, 0.5);
 }
 
 TEST(SimSensors, GripperLightSeesAnObjectInTheJaws) {

@@ -27,7 +27,7 @@ struct Params {
     double grip_s = 1.0;          // time for the gripper to close or open
     int gripper_power = 50;       // medium motor power while closing/opening
     int straight_power = 30;      // straight run to the line (same speed as edge following)
-    int backoff_power = 30;       // reverse power while backing off
+    int backoff_power = 15;       // reverse power while backing off: 3 s is then 23 cm (at 30, 45 cm: too far for a 1.2 m area)
     int turn_power = 30;          // wheel power while turning in place
     int wander_min_power = 20;    // wandering draws each wheel's power from
     int wander_max_power = 50;    //   [min, max] ...
