@@ -54,6 +54,9 @@ case "${1:-}" in
       echo "check: '$chart' exit $rc; report $out/check-$chart.json, traces $out/traces-$chart/, Promela $out/$chart.pml"
       echo
     done
+    # The default mission (scenarios/default.toml) in the Box2D arena, with its trace.
+    "$bin" sim --chart fixed --scenario scenarios/default.toml --trace "$out/sim-fixed.csv" --json "$out/sim-fixed.json"
+    echo "mission: trace $out/sim-fixed.csv, report $out/sim-fixed.json"
     ;;
   test)
     ctest --preset release

@@ -2,3 +2,6 @@
 add_executable(check_bench check_bench.cpp)
 target_link_libraries(check_bench PRIVATE forager_verify forager_warnings)
 add_dependencies(check_bench forager)
+
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE forager_sim forager_warnings)

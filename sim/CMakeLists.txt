@@ -1,10 +1,26 @@
 # The simulator: a Box2D arena and robot driven by the real Controller.
 find_package(box2d REQUIRED)
-add_library(forager_sim STATIC
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The arena and the scenario files, without Box2D: what the fuzzer needs.
+add_library(forager_scenario STATIC
   arena.cpp
+  scenario.cpp)
+target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(forager_scenario PRIVATE tomlplusplus::tomlplusplus forager_warnings)
+
+add_library(forager_sim STATIC
   world.cpp
   mission.cpp
   report.cpp)
 target_include_directories(forager_sim PUBLIC ${PROJECT_SOURCE_DIR})
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(forager_sim PUBLIC forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json PRIVATE forager_warnings)
+target_link_libraries(forager_sim PUBLIC forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json PRIVATE forager_warnings)
+
+# libFuzzer over the scenario parser: a clang tree of its own (tests/fuzz/).
+option(FORAGER_FUZZ "build tests/fuzz/scenario_fuzz (clang, libFuzzer + ASan)" OFF)
+if(FORAGER_FUZZ)
+  target_compile_options(forager_scenario PRIVATE -fsanitize=fuzzer-no-link,address)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/fuzz)
+endif()

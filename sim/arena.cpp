@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/rng.hpp"
 
@@ -24,26 +25,40 @@ double uniform(Rng& r, double lo, double hi) {
 double gap(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
 } // namespace
 
-Arena default_arena(std::uint64_t seed) {
-    Arena a;
+void place_at_random(Arena& a, std::uint64_t seed, int obstacles, int objects, double obstacle_half) {
     Rng r = Rng::seeded(seed, 100);
     const Vec hive = a.hive.center;
     auto clear = [&](Vec p, double need) {
         if (gap(p, hive) < need + a.home_radius || gap(p, a.robot_start) < need + 1.5) return false;
         for (const auto& o : a.obstacles)
-            if (gap(p, o.center) < need + 1.6) return false;
+            if (gap(p, o.center) < need + std::hypot(o.half_w, o.half_h) + 0.2) return false;
         for (const auto& o : a.objects)
             if (gap(p, o) < need + 0.8) return false;
         return true;
     };
-    while (a.obstacles.empty()) {
-        const Vec p{uniform(r, -7, 7), uniform(r, -4, 4.5)};
-        if (clear(p, 1.0)) a.obstacles.push_back({p, 1.0, 1.0});
+    const double hx = a.width / 2, hy = a.height / 2;
+    // Give up on a layout that does not fit rather than loop for ever.
+    for (int tries = 0; obstacles > 0; ++tries) {
+        if (tries > 100000) throw std::invalid_argument("cannot place the obstacles apart inside the area");
+        const Vec p{uniform(r, -hx, hx), uniform(r, -hy, hy)};
+        if (inside(a, p, obstacle_half * 1.5) && clear(p, obstacle_half * 1.5)) {
+            a.obstacles.push_back({p, obstacle_half, obstacle_half, 1.0});
+            --obstacles;
+        }
     }
-    while (a.objects.size() < 9) {
-        const Vec p{uniform(r, -8, 8), uniform(r, -5, 5)};
-        if (inside(a, p, 0.6) && clear(p, a.object_radius)) a.objects.push_back(p);
+    for (int tries = 0; objects > 0; ++tries) {
+        if (tries > 100000) throw std::invalid_argument("cannot place the objects apart inside the area");
+        const Vec p{uniform(r, -hx, hx), uniform(r, -hy, hy)};
+        if (inside(a, p, 0.6) && clear(p, a.object_radius)) {
+            a.objects.push_back(p);
+            --objects;
+        }
     }
+}
+
+Arena default_arena(std::uint64_t seed) {
+    Arena a;
+    place_at_random(a, seed, 1, 9, 1.0);
     return a;
 }
 

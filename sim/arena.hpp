@@ -40,6 +40,12 @@ struct Arena {
     double robot_heading = 2.6179938779914944; // 150 degrees
 };
 
+// Adds `obstacles` square obstacles (half side `obstacle_half`) and `objects`
+// objects at random from `seed`, apart from each other, from what the arena
+// already holds, from the home area and the start, inside the line.
+// Throws std::invalid_argument when they do not fit.
+void place_at_random(Arena& a, std::uint64_t seed, int obstacles, int objects, double obstacle_half);
+
 // The paper's mission: one 2 x 2 dm obstacle and nine objects placed at random
 // from `seed`, never overlapping each other, the hive or the start, inside the line.
 Arena default_arena(std::uint64_t seed);

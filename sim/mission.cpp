@@ -33,7 +33,12 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     MissionResult res;
     res.chart = opt.chart;
     res.seed = params.seed;
-    res.objects = static_cast<int>(world.object_count());
+    // Objects that start at home are there already: the mission is to bring the others.
+    std::set<int> home;
+    for (std::size_t i = 0; i < world.object_count(); ++i)
+        if (dist(world.object(i), arena.hive.center) < arena.home_radius) home.insert(static_cast<int>(i));
+    res.objects = static_cast<int>(world.object_count() - home.size());
+    const std::size_t at_home_before = home.size();
 
     std::ofstream trace;
     // The trace is written beside its name and renamed at the end; if the run
@@ -51,7 +56,6 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         trace << trace_csv_header();
     }
 
-    std::set<int> home;          // objects delivered so far
     double last_delivery = 0;
     int held_before = -1;
     bool resting_before = false;
@@ -116,9 +120,9 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             res.failures.push_back({"escaped", outside_since, p.x, p.y});
             break;
         }
-        if (static_cast<int>(home.size()) == res.objects) break; // mission complete
+        if (home.size() == world.object_count()) break; // mission complete
     }
-    res.delivered = static_cast<int>(home.size());
+    res.delivered = static_cast<int>(home.size()) - static_cast<int>(at_home_before);
     res.sim_s = t;
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (trace.is_open()) {

@@ -86,7 +86,7 @@ TEST_P(BothCharts, TouchWhileWanderingAvoidsTheObstacle) {
     EXPECT_EQ(d.c.state_path(), forager::testing::obstacle_avoid(GetParam()) + "/Backoff");
     EXPECT_STREQ(d.c.behavior(), "Avoid Obstacle");
     d.run(0.1, field());
-    EXPECT_EQ(d.last, (MotorCommand{-30, -30, 0}));
+    EXPECT_EQ(d.last, (MotorCommand{-Params{}.backoff_power, -Params{}.backoff_power, 0}));
     ASSERT_TRUE(d.until("Search/Wander", field(), 4.1));
 }
 
@@ -196,7 +196,7 @@ TEST(PaperChart, CrowdedHomeAreaTrapsTheRobotInExitHome) {
     d.run(60.0, field().object().hive().touch());
     EXPECT_EQ(d.c.state_path(), "ExitHome/Backoff") << "N7 restarts the backoff on every touch";
     EXPECT_EQ(d.c.last_negotiator(), "N7");
-    EXPECT_EQ(d.last, (MotorCommand{-30, -30, 0}));
+    EXPECT_EQ(d.last, (MotorCommand{-Params{}.backoff_power, -Params{}.backoff_power, 0}));
 }
 
 TEST(PaperChart, EdgeDuringBackoffRestartsTheBackoff) {

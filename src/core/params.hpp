@@ -32,6 +32,7 @@ struct Params {
     int wander_min_power = 20;    // wandering draws each wheel's power from
     int wander_max_power = 50;    //   [min, max] ...
     double wander_period_s = 1.0; //   ... and draws again after this long
+    bool exit_turn_random = false; // leaving home: turn right, toward the area (false), or to a random side (true)
 
     std::uint64_t seed = 1; // wandering and turn-direction randomness
 };

@@ -72,6 +72,11 @@ const char* BatteryLow::behavior(Phase phase) const {
     return phase == Phase::Stopped ? "Battery Low" : way_home.behavior(phase);
 }
 
+MotorCommand ExitHome::act(Phase phase, const Params& params) const {
+    if (phase == Phase::Turn && !params.exit_turn_random) return basic::turn_right(params.turn_power);
+    return backoff_and_turn.act(phase, params);
+}
+
 Behaviors Behaviors::seeded(std::uint64_t seed) {
     Behaviors b;
     b.search.wandering.rng = Rng::seeded(seed, 1);

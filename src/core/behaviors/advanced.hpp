@@ -44,13 +44,16 @@ struct BatteryLow {
 };
 
 // Getting out of the home area after a release or a rest: Backoff, then Turn
-// Left or Turn Right at random (the paper's final strategy, section 4).
+// (the paper's final strategy, section 4: "turn left or right"). Right by
+// default: met at any steep angle, the 2 cm line is crossed and followed on its
+// outer edge, line on the robot's right, so the area lies to its right
+// (docs/simulator.md). Params::exit_turn_random draws the side as Avoid does.
 struct ExitHome {
     general::Avoid backoff_and_turn;
     void enter(Phase phase, Predicates /*p*/) {
         if (phase == Phase::Turn) backoff_and_turn.begin_turn();
     }
-    MotorCommand act(Phase phase, const Params& params) const { return backoff_and_turn.act(phase, params); }
+    MotorCommand act(Phase phase, const Params& params) const;
     const char* behavior(Phase phase) const { return phase == Phase::Backoff ? "Backoff" : "Turn"; }
 };
 

@@ -1,0 +1,284 @@
+#include "sim/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace forager::sim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kCm = 0.1; // decimetres per centimetre
+
+// Reads one table strictly: every key must be claimed by a field; what is
+// left over is an unknown key, reported where it stands.
+class TableReader {
+public:
+    TableReader(const toml::table& t, const std::string& file, std::string where)
+        : t_(t), file_(file), where_(std::move(where)) {}
+
+    [[noreturn]] void fail(const toml::source_region& at, const std::string& msg) const {
+        std::ostringstream o;
+        o << file_ << ':' << at.begin.line << ':' << at.begin.column << ": " << msg;
+        throw ScenarioError(o.str());
+    }
+    [[noreturn]] void fail_here(const std::string& msg) const { fail(t_.source(), msg); }
+
+    const toml::node* take(const std::string& key) {
+        seen_.push_back(key);
+        return t_.get(key);
+    }
+    std::string name(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+
+    // A number in [lo, hi] (integers are numbers too); NaN is out of every range.
+    void number(const std::string& key, double& out, double lo, double hi, double scale = 1.0) {
+        const toml::node* n = take(key);
+        if (n == nullptr) return;
+        double v = 0;
+        if (const auto* i = n->as_integer()) {
+            v = static_cast<double>(i->get());
+        } else if (const auto* f = n->as_floating_point()) {
+            v = f->get();
+        } else {
+            fail(n->source(), name(key) + ": expected a number, found " + type_name(*n));
+        }
+        if (!(v >= lo && v <= hi)) {
+            std::ostringstream o;
+            o << name(key) << " = " << v << " is outside " << lo << ".." << hi;
+            fail(n->source(), o.str());
+        }
+        out = v * scale;
+    }
+    void integer(const std::string& key, int& out, long long lo, long long hi) {
+        const toml::node* n = take(key);
+        if (n == nullptr) return;
+        const auto* i = n->as_integer();
+        if (i == nullptr) fail(n->source(), name(key) + ": expected an integer, found " + type_name(*n));
+        if (i->get() < lo || i->get() > hi)
+            fail(n->source(), name(key) + " = " + std::to_string(i->get()) + " is outside " + std::to_string(lo) + ".." +
+                                  std::to_string(hi));
+        out = static_cast<int>(i->get());
+    }
+    void seed(const std::string& key, std::uint64_t& out) {
+        const toml::node* n = take(key);
+        if (n == nullptr) return;
+        const auto* i = n->as_integer();
+        if (i == nullptr) fail(n->source(), name(key) + ": expected an integer, found " + type_name(*n));
+        if (i->get() < 0) fail(n->source(), name(key) + " = " + std::to_string(i->get()) + " is negative");
+        out = static_cast<std::uint64_t>(i->get());
+    }
+    const toml::table* table(const std::string& key) {
+        const toml::node* n = take(key);
+        if (n == nullptr) return nullptr;
+        if (!n->is_table()) fail(n->source(), name(key) + ": expected a table, found " + type_name(*n));
+        return n->as_table();
+    }
+    const toml::array* array_of_tables(const std::string& key) {
+        const toml::node* n = take(key);
+        if (n == nullptr) return nullptr;
+        if (!n->is_array_of_tables()) fail(n->source(), name(key) + ": expected an array of tables ([[" + key + "]])");
+        return n->as_array();
+    }
+    // After all fields: anything not taken is unknown.
+    void no_others() const {
+        for (auto&& [k, v] : t_) {
+            bool known = false;
+            for (const auto& s : seen_) known = known || s == k.str();
+            if (!known) fail(k.source(), "unknown key '" + name(std::string(k.str())) + "'");
+        }
+    }
+
+    static std::string type_name(const toml::node& n) {
+        switch (n.type()) {
+        case toml::node_type::string: return "a string";
+        case toml::node_type::integer: return "an integer";
+        case toml::node_type::floating_point: return "a float";
+        case toml::node_type::boolean: return "a boolean";
+        case toml::node_type::table: return "a table";
+        case toml::node_type::array: return "an array";
+        default: return "a date or time";
+        }
+    }
+
+private:
+    const toml::table& t_;
+    const std::string& file_;
+    std::string where_;
+    std::vector<std::string> seen_;
+};
+
+constexpr double kBig = 1e6;
+
+void read_controller(TableReader& r, Params& p) {
+    r.number("object_light_above", p.object_light_above, 0, 100);
+    r.number("edge_light_below", p.edge_light_below, 0, 100);
+    r.number("hive_cm_below", p.hive_cm_below, 0, 255);
+    r.number("battery_low_mv", p.battery_low_mv, 0, 10000);
+    r.number("work_s", p.work_s, 0, kBig);
+    r.number("rest_s", p.rest_s, 0, kBig);
+    r.number("backoff_s", p.backoff_s, 0, kBig);
+    r.number("turn_s", p.turn_s, 0, kBig);
+    r.integer("edge_speed", p.edge_speed, -100, 100);
+    r.number("edge_gain", p.edge_gain, -100, 100);
+    r.number("edge_target_light", p.edge_target_light, 0, 100);
+    r.number("grip_s", p.grip_s, 0, kBig);
+    r.integer("gripper_power", p.gripper_power, 0, 100);
+    r.integer("straight_power", p.straight_power, -100, 100);
+    r.integer("backoff_power", p.backoff_power, 0, 100);
+    r.integer("turn_power", p.turn_power, 0, 100);
+    r.integer("wander_min_power", p.wander_min_power, -100, 100);
+    r.integer("wander_max_power", p.wander_max_power, -100, 100);
+    r.number("wander_period_s", p.wander_period_s, 0.001, kBig);
+    if (const toml::node* n = r.take("exit_turn_random")) {
+        if (!n->is_boolean()) r.fail(n->source(), "controller.exit_turn_random: expected a boolean, found " + TableReader::type_name(*n));
+        p.exit_turn_random = n->as_boolean()->get();
+    }
+    r.no_others();
+    if (p.wander_min_power > p.wander_max_power) r.fail_here("controller: wander_min_power is above wander_max_power");
+}
+
+void read_robot(TableReader& r, RobotSpec& s, Arena& a) {
+    r.number("x_cm", a.robot_start.x, -kBig, kBig, kCm);
+    r.number("y_cm", a.robot_start.y, -kBig, kBig, kCm);
+    double heading_deg = a.robot_heading * 180 / kPi;
+    r.number("heading_deg", heading_deg, -360, 360);
+    a.robot_heading = heading_deg * kPi / 180;
+    r.number("length_cm", s.length, 1, 100, kCm);
+    r.number("width_cm", s.width, 1, 100, kCm);
+    r.number("mass_kg", s.mass_kg, 0.01, 100);
+    r.number("wheel_diameter_cm", s.wheel_radius, 1, 50, kCm / 2);
+    r.number("track_cm", s.track, 1, 100, kCm);
+    r.number("max_wheel_dps", s.max_wheel_dps, 1, 10000);
+    r.number("motor_tau_s", s.motor_tau_s, 0.001, 10);
+    r.number("max_traction_n", s.max_traction_n, 0.01, 1000);
+    r.number("floor_sensor_cm", s.floor_sensor_x, -50, 50, kCm);
+    r.number("us_half_angle_deg", s.us_half_angle_deg, 0, 90);
+    r.integer("us_rays", s.us_rays, 1, 64);
+    r.number("us_beam_height_cm", s.us_beam_height, 0, 100, kCm);
+    r.number("light_noise", s.light_noise, 0, 100);
+    r.number("us_noise_cm", s.us_noise_cm, 0, 255);
+    r.number("battery_start_mv", s.battery_start_mv, 0, 10000);
+    r.number("battery_drain_mv_s", s.battery_drain_mv_s, 0, 10000);
+    r.no_others();
+}
+
+Scenario parse_table(const toml::table& root, const std::string& file, const std::uint64_t* seed_override) {
+    Scenario sc;
+    TableReader top(root, file, "");
+    std::uint64_t seed = 1;
+    top.seed("seed", seed);
+    if (seed_override != nullptr) seed = *seed_override;
+    sc.params.seed = seed;
+    top.number("duration_s", sc.duration_s, 0.001, 1e7);
+
+    Arena& a = sc.arena;
+    int random_obstacles = -1, random_objects = -1;
+    double obstacle_half = 1.0;
+    if (const auto* t = top.table("arena")) {
+        TableReader r(*t, file, "arena");
+        r.number("width_cm", a.width, 20, 100000, kCm);
+        r.number("height_cm", a.height, 20, 100000, kCm);
+        r.number("line_width_cm", a.line_width, 0.1, 100, kCm);
+        r.number("corner_radius_cm", a.corner_radius, 0, 100000, kCm);
+        r.integer("random_obstacles", random_obstacles, 0, 1000);
+        r.integer("random_objects", random_objects, 0, 1000);
+        double size = obstacle_half * 2 / kCm;
+        r.number("obstacle_size_cm", size, 1, 1000);
+        obstacle_half = size * kCm / 2;
+        r.number("object_diameter_cm", a.object_radius, 1, 100, kCm / 2);
+        r.no_others();
+        if (a.corner_radius > std::min(a.width, a.height) / 2) r.fail_here("arena: corner_radius_cm is more than half the area's side");
+    }
+    if (const auto* t = top.table("hive")) {
+        TableReader r(*t, file, "hive");
+        r.number("x_cm", a.hive.center.x, -kBig, kBig, kCm);
+        r.number("y_cm", a.hive.center.y, -kBig, kBig, kCm);
+        double size = a.hive.half_w * 2 / kCm;
+        r.number("size_cm", size, 1, 1000);
+        a.hive.half_w = a.hive.half_h = size * kCm / 2;
+        r.number("height_cm", a.hive.height, 1, 1000, kCm);
+        r.number("home_radius_cm", a.home_radius, 1, 10000, kCm);
+        r.no_others();
+    }
+    if (const auto* t = top.table("robot")) {
+        TableReader r(*t, file, "robot");
+        read_robot(r, sc.robot, a);
+        if (!inside(a, a.robot_start, 0)) r.fail_here("robot: the start position is outside the area");
+    }
+    if (const auto* t = top.table("controller")) {
+        TableReader r(*t, file, "controller");
+        read_controller(r, sc.params);
+    }
+    if (const auto* arr = top.array_of_tables("obstacle")) {
+        for (const auto& n : *arr) {
+            TableReader r(*n.as_table(), file, "obstacle");
+            Box b{{0, 0}, 1.0, 1.0, 1.0};
+            double w = 20, d = 20;
+            r.number("x_cm", b.center.x, -kBig, kBig, kCm);
+            r.number("y_cm", b.center.y, -kBig, kBig, kCm);
+            r.number("width_cm", w, 1, 10000);
+            r.number("depth_cm", d, 1, 10000);
+            r.number("height_cm", b.height, 1, 1000, kCm);
+            r.no_others();
+            b.half_w = w * kCm / 2;
+            b.half_h = d * kCm / 2;
+            if (!inside(a, b.center, 0)) r.fail_here("obstacle: its centre is outside the area");
+            a.obstacles.push_back(b);
+        }
+    }
+    if (const auto* arr = top.array_of_tables("object")) {
+        for (const auto& n : *arr) {
+            TableReader r(*n.as_table(), file, "object");
+            Vec p;
+            r.number("x_cm", p.x, -kBig, kBig, kCm);
+            r.number("y_cm", p.y, -kBig, kBig, kCm);
+            r.no_others();
+            if (!inside(a, p, a.object_radius)) r.fail_here("object: it is outside the area");
+            a.objects.push_back(p);
+        }
+    }
+    top.no_others();
+    // Listed obstacles or objects replace the random ones unless asked for too.
+    if (random_obstacles < 0) random_obstacles = a.obstacles.empty() ? 1 : 0;
+    if (random_objects < 0) random_objects = a.objects.empty() ? 9 : 0;
+    try {
+        place_at_random(a, seed, random_obstacles, random_objects, obstacle_half);
+    } catch (const std::invalid_argument& e) {
+        top.fail_here(std::string("arena: ") + e.what());
+    }
+    return sc;
+}
+} // namespace
+
+Scenario default_scenario(std::uint64_t seed) {
+    Scenario sc;
+    sc.arena = default_arena(seed);
+    sc.params.seed = seed;
+    return sc;
+}
+
+Scenario parse_scenario(std::string_view text, const std::string& name, const std::uint64_t* seed_override) {
+    toml::table root;
+    try {
+        root = toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream o;
+        o << name << ':' << e.source().begin.line << ':' << e.source().begin.column << ": " << e.description();
+        throw ScenarioError(o.str());
+    }
+    return parse_table(root, name, seed_override);
+}
+
+Scenario load_scenario(const std::string& path, const std::uint64_t* seed_override) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_scenario(text.str(), path, seed_override);
+}
+
+} // namespace forager::sim

@@ -1,0 +1,98 @@
+// Scenario files: every error kind names file:line:col, and the shipped
+// scenarios parse to what they say.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/scenario.hpp"
+
+using namespace forager::sim;
+
+namespace {
+// The one-line message of a scenario that must fail.
+std::string error_of(const std::string& text) {
+    try {
+        parse_scenario(text, "s.toml");
+    } catch (const ScenarioError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+const std::string kDir = FORAGER_SCENARIOS;
+} // namespace
+
+TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
+    EXPECT_EQ(error_of("seed = 1\n[arena\n").rfind("s.toml:2:7: ", 0), 0u) << error_of("seed = 1\n[arena\n");
+}
+
+TEST(Scenario, UnknownKeyAtTopAndInATable) {
+    EXPECT_EQ(error_of("seeds = 1\n"), "s.toml:1:1: unknown key 'seeds'");
+    EXPECT_EQ(error_of("[robot]\nx_cm = 1\n  colour = 2\n"), "s.toml:3:3: unknown key 'robot.colour'");
+    EXPECT_EQ(error_of("[[object]]\nx_cm = 1\ny_cm = 2\nz_cm = 3\n"), "s.toml:4:1: unknown key 'object.z_cm'");
+}
+
+TEST(Scenario, WrongType) {
+    EXPECT_EQ(error_of("[controller]\nedge_speed = \"fast\"\n"),
+              "s.toml:2:14: controller.edge_speed: expected an integer, found a string");
+    EXPECT_EQ(error_of("arena = 3\n"), "s.toml:1:9: arena: expected a table, found an integer");
+    EXPECT_EQ(error_of("[controller]\nwork_s = true\n"), "s.toml:2:10: controller.work_s: expected a number, found a boolean");
+}
+
+TEST(Scenario, OutOfRangeAndNaN) {
+    EXPECT_EQ(error_of("[controller]\nturn_power = 200\n"), "s.toml:2:14: controller.turn_power = 200 is outside 0..100");
+    EXPECT_EQ(error_of("[controller]\nwork_s = nan\n"), "s.toml:2:10: controller.work_s = nan is outside 0..1e+06");
+    EXPECT_EQ(error_of("seed = -4\n"), "s.toml:1:8: seed = -4 is negative");
+}
+
+TEST(Scenario, ThingsOutsideTheArea) {
+    EXPECT_EQ(error_of("[[object]]\nx_cm = 500\ny_cm = 0\n"), "s.toml:1:1: object: it is outside the area");
+    EXPECT_EQ(error_of("[robot]\ny_cm = -80\n"), "s.toml:1:1: robot: the start position is outside the area");
+    EXPECT_EQ(error_of("\n[[obstacle]]\nx_cm = 0\ny_cm = 70\n"), "s.toml:2:1: obstacle: its centre is outside the area");
+}
+
+TEST(Scenario, ALayoutThatCannotFit) {
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = 40\nheight_cm = 40\nrandom_objects = 50\n").rfind("s.toml:1:1: arena: cannot place", 0),
+              0u);
+}
+
+TEST(Scenario, MissingFileIsNamed) {
+    try {
+        load_scenario("/no/such.toml");
+        FAIL();
+    } catch (const ScenarioError& e) {
+        EXPECT_EQ(std::string(e.what()), "/no/such.toml: cannot open the scenario file");
+    }
+}
+
+TEST(Scenario, DefaultTomlIsTheBuiltInMission) {
+    const Scenario file = load_scenario(kDir + "/default.toml");
+    const Scenario built = default_scenario(1);
+    ASSERT_EQ(file.arena.objects.size(), built.arena.objects.size());
+    for (std::size_t i = 0; i < built.arena.objects.size(); ++i) {
+        EXPECT_DOUBLE_EQ(file.arena.objects[i].x, built.arena.objects[i].x);
+        EXPECT_DOUBLE_EQ(file.arena.objects[i].y, built.arena.objects[i].y);
+    }
+    ASSERT_EQ(file.arena.obstacles.size(), 1u);
+    EXPECT_DOUBLE_EQ(file.arena.obstacles[0].center.x, built.arena.obstacles[0].center.x);
+    EXPECT_DOUBLE_EQ(file.arena.hive.center.x, built.arena.hive.center.x);
+    EXPECT_DOUBLE_EQ(file.arena.robot_heading, built.arena.robot_heading);
+    EXPECT_DOUBLE_EQ(file.params.backoff_s, built.params.backoff_s);
+    EXPECT_EQ(file.params.backoff_power, built.params.backoff_power);
+    EXPECT_DOUBLE_EQ(file.robot.floor_sensor_x, built.robot.floor_sensor_x);
+    EXPECT_DOUBLE_EQ(file.duration_s, 1200);
+}
+
+TEST(Scenario, ListedObjectsReplaceTheRandomOnesAndTheSeedCanBeOverridden) {
+    const Scenario crowded = load_scenario(kDir + "/home-crowded.toml");
+    EXPECT_EQ(crowded.arena.objects.size(), 8u);
+    EXPECT_TRUE(crowded.arena.obstacles.empty());
+    const Scenario a = parse_scenario("seed = 5\n", "s.toml");
+    const std::uint64_t seven = 7;
+    const Scenario b = parse_scenario("seed = 5\n", "s.toml", &seven);
+    EXPECT_EQ(a.params.seed, 5u);
+    EXPECT_EQ(b.params.seed, 7u);
+    EXPECT_NE(a.arena.objects[0].x, b.arena.objects[0].x);
+    const Scenario near = load_scenario(kDir + "/obstacle-near-line.toml");
+    EXPECT_EQ(near.arena.objects.size(), 3u);
+    EXPECT_DOUBLE_EQ(near.arena.obstacles.at(0).center.y, -3.9);
+}
