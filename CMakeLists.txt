@@ -11,8 +11,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 include(cmake/warnings.cmake)
 
+if(CMAKE_CROSSCOMPILING)
+  # Header-only Boost and CLI11 from the host, nothing else of its (cmake/cross/).
+  list(PREPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake/cross)
+endif()
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
+
+if(CMAKE_CROSSCOMPILING)
+  # The brick gets the controller and forager-ev3 only (docs/ev3.md).
+  add_subdirectory(src)
+  add_subdirectory(statecharts)
+  add_subdirectory(bench/ev3)
+  include(cmake/packaging.cmake)
+  return()
+endif()
 
 add_subdirectory(src)
 add_subdirectory(statecharts)
@@ -20,6 +33,9 @@ add_subdirectory(verify)
 add_subdirectory(sim)
 
 add_subdirectory(bench)
+# forager-ev3 for the brick, cross-built beside the host tools.
+include(cmake/ev3-cross.cmake)
+include(cmake/packaging.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -11,6 +11,12 @@ add_library(forager_core STATIC
 target_include_directories(forager_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_core PRIVATE forager_warnings)
 
+# forager-ev3 and its hardware layer; a cross build (the brick) stops here.
+add_subdirectory(ev3)
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
 add_executable(forager
   cli/main.cpp
   cli/atomic_file.cpp

@@ -1,0 +1,95 @@
+// forager-ev3-bench TICKS [--trace] [--states] [--chart paper|fixed]: runs
+// the controller for TICKS ticks of 20 ms in a scripted world (below), with
+// no I/O, so that the instructions of N ticks minus those of
+// M ticks, counted by qemu (measure.sh), are the controller's alone. --trace
+// also formats each tick's trace row (into memory); --states lists how many
+// ticks each state got. Prints the wall time per tick and the heap in use.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <malloc.h>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "core/controller.hpp"
+#include "core/trace_csv.hpp"
+#include "statecharts/chart.hpp"
+
+namespace {
+
+// A crude closed-loop world: what the robot sees follows what it does, so a
+// run passes through every kind of state (wander, avoid, grasp, straight run,
+// edge following, release, exit home, rest, battery low) as on a real floor.
+struct Script {
+    long i = 0;
+    long in_phase = 0; // ticks since the phase changed
+    forager::Phase last = forager::Phase::Wander;
+    bool holding = false;
+
+    forager::Readings next(forager::Phase phase) {
+        using forager::Phase;
+        in_phase = phase == last ? in_phase + 1 : 0;
+        last = phase;
+        if (phase == Phase::Grasp) holding = true;
+        if (phase == Phase::Release) holding = false;
+        forager::Readings r;
+        const long k = i++ % 500;
+        r.floor_light = (k % 97) < 6 ? 8.0 : 72.0 - static_cast<double>(k % 7); // a black line now and then
+        if (phase == Phase::Straight && in_phase > 50) r.floor_light = 8.0;    // reaches the line
+        if (phase == Phase::EdgeFollow) r.floor_light = 30.0 + static_cast<double>(k % 20);
+        r.gripper_light = holding || (k >= 120 && k < 135) ? 80.0 : 12.0;
+        r.ultrasonic_cm = phase == Phase::EdgeFollow && in_phase > 150 ? 35.0 : 180.0; // the hive
+        r.touch = k >= 200 && k < 205;
+        r.battery_mv = i < 40000 ? 8000.0 : 6500.0; // low after 800 s
+        return r;
+    }
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: forager-ev3-bench TICKS [--trace] [--states] [--chart paper|fixed]\n");
+        return 2;
+    }
+    const long ticks = std::strtol(argv[1], nullptr, 10);
+    bool trace = false;
+    bool states = false;
+    std::string chart = "fixed";
+    for (int a = 2; a < argc; ++a) {
+        if (std::strcmp(argv[a], "--trace") == 0) trace = true;
+        else if (std::strcmp(argv[a], "--states") == 0) states = true;
+        else if (std::strcmp(argv[a], "--chart") == 0 && a + 1 < argc) chart = argv[++a];
+        else {
+            std::fprintf(stderr, "forager-ev3-bench: error: unknown argument '%s'\n", argv[a]);
+            return 2;
+        }
+    }
+    forager::Controller c(forager::make_chart(chart), forager::Params{});
+    std::ostringstream rows;
+    long moved = 0; // keeps the commands observable
+    std::map<std::string, long> visits;
+    const auto t0 = std::chrono::steady_clock::now();
+    Script script;
+    for (long i = 0; i < ticks; ++i) {
+        const forager::Readings r = script.next(c.clocks().phase);
+        const double t = static_cast<double>(i) * 0.02;
+        const forager::MotorCommand m = c.tick(r, t);
+        moved += m.left + m.right + m.gripper;
+        if (states) ++visits[c.state_path()];
+        if (trace) {
+            forager::write_trace_row(rows, {t, std::nullopt, r, c.predicates(), c.state_path(), m});
+            if (rows.tellp() > 1 << 16) rows.str(""); // bounded memory, like a file
+        }
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    const struct mallinfo2 mi = mallinfo2();
+    std::printf("ticks %ld  wall %.2f us/tick  heap in use %zu bytes  final state %s  (checksum %ld)\n", ticks,
+                ticks > 0 ? us / static_cast<double>(ticks) : 0.0, mi.uordblks + mi.hblkhd, c.state_path().c_str(), moved);
+    for (const auto& [state, n] : visits) std::printf("  %-32s %ld\n", state.c_str(), n);
+    return 0;
+}

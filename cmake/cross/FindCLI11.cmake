@@ -1,0 +1,16 @@
+# Cross builds only: CLI11 is header-only; expose the host's /usr/include/CLI
+# alone (see FindBoost.cmake beside this file for why not /usr/include).
+find_path(CLI11_HOST_INCLUDE_DIR CLI/CLI.hpp PATHS /usr/include NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
+if(CLI11_HOST_INCLUDE_DIR)
+  file(STRINGS "${CLI11_HOST_INCLUDE_DIR}/CLI/Version.hpp" _cli11_version REGEX "^#define CLI11_VERSION \"")
+  string(REGEX REPLACE ".*\"(.*)\".*" "\\1" CLI11_VERSION "${_cli11_version}")
+  set(CLI11_INCLUDE_DIR "${CMAKE_BINARY_DIR}/host-headers/cli11")
+  file(MAKE_DIRECTORY "${CLI11_INCLUDE_DIR}")
+  file(CREATE_LINK "${CLI11_HOST_INCLUDE_DIR}/CLI" "${CLI11_INCLUDE_DIR}/CLI" SYMBOLIC)
+endif()
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(CLI11 REQUIRED_VARS CLI11_INCLUDE_DIR VERSION_VAR CLI11_VERSION)
+if(CLI11_FOUND AND NOT TARGET CLI11::CLI11)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  set_target_properties(CLI11::CLI11 PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${CLI11_INCLUDE_DIR}")
+endif()

@@ -1,0 +1,46 @@
+#include "ev3/run_loop.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "ev3/mono_clock.hpp"
+#include "ev3/safety.hpp"
+
+namespace forager::ev3 {
+
+LoopEnd run_loop(const Brick& brick, Controller& controller, TraceFile* trace, const LoopOptions& opt,
+                 LoopStats& stats) {
+    const double period = 1.0 / (opt.rate_hz * opt.speedup); // wall seconds
+    const double start = mono_now();
+    double slot = 0; // index of the tick now due
+    for (;;) {
+        if (stop_signal() != 0) return LoopEnd::signal;
+        const double w0 = mono_now();
+        const double t = (w0 - start) * opt.speedup;
+        if (opt.duration_s > 0 && t >= opt.duration_s) return LoopEnd::duration;
+
+        const Readings r = read_brick(brick);
+        const double c0 = mono_now();
+        const MotorCommand cmd = controller.tick(r, t);
+        const double c1 = mono_now();
+        drive_brick(brick, cmd);
+        if (trace) append_trace(*trace, {t, std::nullopt, r, controller.predicates(), controller.state_path(), cmd});
+        const double w1 = mono_now();
+
+        ++stats.ticks;
+        stats.last_t = t;
+        stats.tick_total_s += w1 - w0;
+        stats.control_total_s += c1 - c0;
+        if (w1 - w0 > stats.tick_worst_s) stats.tick_worst_s = w1 - w0;
+        if (c1 - c0 > stats.control_worst_s) stats.control_worst_s = c1 - c0;
+
+        slot += 1;
+        if (w1 > start + slot * period) {
+            ++stats.overruns;
+            slot = std::floor((w1 - start) / period) + 1;
+        }
+        sleep_until(start + slot * period);
+    }
+}
+
+} // namespace forager::ev3
