@@ -1,0 +1,17 @@
+# forager-ev3. The hardware layer on the host (GoogleTest, fake trees made in
+# C++), then the ARM program itself: built by the cross sub-build
+# (cmake/ev3-cross.cmake) and run under qemu-arm -cpu arm926 against fake
+# sysfs trees assembled from the nodes captured on real bricks.
+add_executable(forager_ev3_tests hardware_test.cpp)
+target_link_libraries(forager_ev3_tests PRIVATE forager_ev3 GTest::gtest_main forager_warnings)
+target_compile_definitions(forager_ev3_tests PRIVATE FORAGER_EV3_CONF="${PROJECT_SOURCE_DIR}/src/ev3/forager-ev3.conf")
+gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ev3)
+
+set(FORAGER_EV3_CAPTURED ${PROJECT_SOURCE_DIR}/../shared/ev3dev-fake-sys/devices
+    CACHE PATH "ev3dev sysfs nodes captured from real bricks (../shared/ev3dev-fake-sys/devices)")
+# Exit 77: the cross compiler is absent, so there is no ARM program to test.
+foreach(test run signals unplug missing usage package perf)
+  add_test(NAME ev3.${test}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh ${FORAGER_EV3_DIR} ${FORAGER_EV3_CAPTURED} ${PROJECT_BINARY_DIR})
+  set_tests_properties(ev3.${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS ev3)
+endforeach()

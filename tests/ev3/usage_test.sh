@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# forager-ev3's command line: bad usage and bad config exit 2 with one line
+# on stderr naming what is wrong and where, and touch neither motors nor
+# files; the config file and the flags set the ports; --list lists.
+source "$(dirname "$0")/common.sh"
+fake_sysfs "$captured" "$sys" new
+
+untouched() {
+  local m
+  for m in "$sys"/tacho-motor/*; do [ ! -s "$m/command" ] || fail "$*: $m/command was written"; done
+}
+usage() { # WANT ARGS...
+  local want=$1
+  shift
+  ev3 --sysfs-root "$sys" "$@"
+  [ "$rc" -eq 2 ] || fail "forager-ev3 $* exited $rc, want 2"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "forager-ev3 $*: stderr is not one line: $(cat "$tmp/err")"
+  grep -q '^forager-ev3: error: ' "$tmp/err" || fail "forager-ev3 $*: no 'forager-ev3: error:' prefix"
+  grep -qF -- "$want" "$tmp/err" || fail "forager-ev3 $*: message lacks '$want': $(cat "$tmp/err")"
+  [ ! -s "$tmp/out" ] || fail "forager-ev3 $*: wrote to stdout"
+  untouched "$*"
+}
+
+qemu-arm -cpu arm926 "$ev3" --help | grep -q -- "--sysfs-root" || fail "--help"
+usage "chart" --chart nope
+usage "--rate" --rate nan
+usage "--rate" --rate 0
+usage "--duration" --duration -1
+usage "--speedup" --speedup inf
+usage "frobnicate" --frobnicate
+usage "--left: 'in2' is not a motor port" --left in2
+usage "--right-polarity: 'backwards' is not a polarity" --right-polarity backwards
+usage "port outA is given to both left and right" --right outA
+printf 'left = outA\n# a comment\nright = outB\nfloor-light == in3\n' >"$tmp/bad.conf"
+usage "$tmp/bad.conf:4: floor-light: '= in3' is not a sensor port" --config "$tmp/bad.conf"
+printf 'wheels = outA\n' >"$tmp/bad.conf"
+usage "$tmp/bad.conf:1: unknown key 'wheels'" --config "$tmp/bad.conf"
+usage "$tmp/none.conf: cannot read" --config "$tmp/none.conf"
+usage "cannot write trace '$tmp/no/dir/run.csv'" --trace "$tmp/no/dir/run.csv"
+[ ! -e "$tmp/no" ] || fail "a failed trace left something behind"
+
+# --list: what is plugged in, by port.
+ev3 --sysfs-root "$sys" --list
+[ "$rc" -eq 0 ] || fail "--list exited $rc"
+grep -q "^tacho-motor/motor1  lego-ev3-m-motor  outC$" "$tmp/out" || fail "--list: $(cat "$tmp/out")"
+untouched "--list"
+
+# A config file swaps the wheels and inverts one; a flag overrides the file.
+printf 'left = ev3-ports:outB\nright = outA   # swapped\nright-polarity = inversed\ngripper-polarity = inversed\n' >"$tmp/ev3.conf"
+ev3 --sysfs-root "$sys" --config "$tmp/ev3.conf" --gripper-polarity normal --duration 0.3
+[ "$rc" -eq 0 ] || fail "run with config exited $rc: $(cat "$tmp/err")"
+grep -q "wheels outB outA, gripper outC" "$tmp/out" || fail "config not applied: $(cat "$tmp/out")"
+[ "$(val "$(left_motor "$sys")/polarity")" = inversed ] || fail "right wheel (on outA) not inversed"
+[ "$(val "$(right_motor "$sys")/polarity")" = normal ] || fail "left wheel (on outB) not normal"
+[ "$(val "$(gripper_motor "$sys")/polarity")" = normal ] || fail "--gripper-polarity did not override the file"
+all_stopped "$sys" || fail "motors not stopped after --duration"
+grep -q "duration reached; motors stopped" "$tmp/out" || fail "no end report"
+echo "ok: usage errors exit 2 and touch nothing; config and flags set the ports"
