@@ -126,12 +126,16 @@ grip_sensor() { echo "$1/lego-sensor/sensor3"; }
 battery() { echo "$1/power_supply/lego-ev3-battery"; }
 
 # wait_for SECONDS WHAT COMMAND...: polls COMMAND every 50 ms until it
-# succeeds; fails the test naming WHAT after SECONDS.
+# succeeds; fails the test naming WHAT after SECONDS, or at once if the
+# program started in the background ($pid) has exited meanwhile.
 wait_for() {
   local limit=$1 what=$2
   shift 2
   local end=$((SECONDS + limit))
   while ! "$@"; do
+    if [ -n "${pid:-}" ] && ! kill -0 "$pid" 2>/dev/null; then
+      fail "forager-ev3 exited while waiting for: $what"
+    fi
     if [ $SECONDS -ge $end ]; then
       fail "timed out after ${limit}s waiting for: $what"
     fi
