@@ -39,7 +39,9 @@ LoopEnd run_loop(const Brick& brick, Controller& controller, TraceFile* trace, c
             ++stats.overruns;
             slot = std::floor((w1 - start) / period) + 1;
         }
-        sleep_until(start + slot * period);
+        // A signal other than a stop request must not start the next tick early.
+        const double due = start + slot * period;
+        while (stop_signal() == 0 && mono_now() < due) sleep_until(due);
     }
 }
 
