@@ -29,10 +29,18 @@ wait_for 20 "both wheels forward again after the backoff" wheels -gt -gt
 
 # Battery low: heads home. The floor turns black (the line), then the
 # ultrasonic sensor sees the hive at 30 cm: the robot stops for good.
+# Each step waits for the motors to show the last one took effect.
+duties() {
+  l=$(val "$(left_motor "$sys")/duty_cycle_sp")
+  r=$(val "$(right_motor "$sys")/duty_cycle_sp")
+  [ -n "$l" ] && [ -n "$r" ]
+}
+straight() { duties && [ "$l" -gt 0 ] && [ "$l" -eq "$r" ]; }
+edge_following() { duties && [ "$l" -lt "$r" ]; } # on black, the P-follower steers off it
 put "$(battery "$sys")/voltage_now" 6500000
-sleep 0.5
+wait_for 10 "the straight run home (both wheels equal, forward)" straight
 put "$(floor_sensor "$sys")/value0" 8
-sleep 0.5
+wait_for 10 "edge following on the black line" edge_following
 put "$(sonar_sensor "$sys")/value0" 300
 stopped_wheels() { wheels -eq -eq; }
 wait_for 10 "wheels at 0 at the hive" stopped_wheels
