@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/controller.hpp"
 #include "ev3/brick.hpp"
@@ -146,7 +147,7 @@ int main(int argc, char** argv) {
 
     int rc = 0;
     LoopStats stats;
-    std::string ended;
+    std::string ended, error;
     try {
         start_brick(brick);
         Controller controller(std::move(compiled), params);
@@ -157,16 +158,19 @@ int main(int argc, char** argv) {
         const LoopEnd end = run_loop(brick, controller, trace.path.empty() ? nullptr : &trace, loop, stats);
         ended = end == LoopEnd::duration ? "duration reached" : std::string("stopped by ") + signal_name(stop_signal());
     } catch (const SetupError& e) {
-        std::cerr << "forager-ev3: error: " << e.what() << "\n";
+        error = e.what();
         rc = 2;
     } catch (const HardwareFault& e) {
-        std::cerr << "forager-ev3: error: " << e.what() << "; motors stopped\n";
+        error = std::string(e.what()) + "; motors stopped";
         rc = 3;
     } catch (const std::exception& e) {
-        std::cerr << "forager-ev3: error: " << e.what() << "; motors stopped\n";
+        error = std::string(e.what()) + "; motors stopped";
         rc = 1;
     }
-    for (const std::string& f : stop_brick(brick)) std::cerr << "forager-ev3: could not stop " << f << "\n";
+    // Motors first, whatever happened; then the words.
+    const std::vector<std::string> unstopped = stop_brick(brick);
+    if (!error.empty()) std::cerr << "forager-ev3: error: " << error << "\n";
+    for (const std::string& f : unstopped) std::cerr << "forager-ev3: could not stop " << f << "\n";
     if (rc == 2) discard_trace(trace); // set-up failed: no run, no trace
     if (!trace.path.empty()) {
         try {
