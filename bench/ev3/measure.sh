@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # forager-ev3's figures on the EV3's CPU, measured under qemu-arm -cpu arm926:
 #   bench/ev3/measure.sh EV3_BUILD_DIR CAPTURED_NODES [--check]
-# e.g. bench/ev3/measure.sh build/ev3 ../shared/ev3dev-fake-sys/devices
+# e.g. bench/ev3/measure.sh build/ev3 tests/ev3/captured
 #
 # - size of the static binary (as built, stripped, and its segments);
 # - guest instructions per controller tick: qemu logs every translated block

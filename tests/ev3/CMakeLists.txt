@@ -7,8 +7,10 @@ target_link_libraries(forager_ev3_tests PRIVATE forager_ev3 GTest::gtest_main fo
 target_compile_definitions(forager_ev3_tests PRIVATE FORAGER_EV3_CONF="${PROJECT_SOURCE_DIR}/src/ev3/forager-ev3.conf")
 gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ev3)
 
-set(FORAGER_EV3_CAPTURED ${PROJECT_SOURCE_DIR}/../shared/ev3dev-fake-sys/devices
-    CACHE PATH "ev3dev sysfs nodes captured from real bricks (../shared/ev3dev-fake-sys/devices)")
+# A copy of ../shared/ev3dev-fake-sys/devices (real nodes captured from bricks,
+# see captured/CAPTURE.md), kept in the tree so a clean clone tests on its own.
+set(FORAGER_EV3_CAPTURED ${CMAKE_CURRENT_SOURCE_DIR}/captured
+    CACHE PATH "ev3dev sysfs nodes captured from real bricks")
 # Exit 77: the cross compiler is absent, so there is no ARM program to test.
 foreach(test run signals unplug missing usage package perf)
   add_test(NAME ev3.${test}

@@ -2,7 +2,7 @@
 # reads and writes it the way the kernel would be read and written.
 #
 # fake_sysfs CAPTURED DIR STYLE
-#   CAPTURED: ../shared/ev3dev-fake-sys/devices (real nodes from bricks)
+#   CAPTURED: tests/ev3/captured (real nodes from bricks, copied from ../shared/ev3dev-fake-sys/devices)
 #   STYLE: "old" (address outA, as captured) or "new" (ev3-ports:outA, as
 #   current ev3dev-stretch kernels write it).
 # The numbers N in motorN/sensorN deliberately do not follow the ports.
