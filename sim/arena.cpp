@@ -41,7 +41,10 @@ void place_at_random(Arena& a, std::uint64_t seed, int obstacles, int objects, d
     for (int tries = 0; obstacles > 0; ++tries) {
         if (tries > 100000) throw std::invalid_argument("cannot place the obstacles apart inside the area");
         const Vec p{uniform(r, -hx, hx), uniform(r, -hy, hy)};
-        if (inside(a, p, obstacle_half * 1.5) && clear(p, obstacle_half * 1.5)) {
+        // A random obstacle leaves a 20 cm lane along the line: room for the
+        // robot to follow the line home past it (obstacle-near-line.toml is the
+        // case where it does not).
+        if (inside(a, p, obstacle_half * std::sqrt(2.0) + 2.0) && clear(p, obstacle_half * 1.5)) {
             a.obstacles.push_back({p, obstacle_half, obstacle_half, 1.0});
             --obstacles;
         }

@@ -25,7 +25,11 @@ struct Arena {
     double width = 18.0;     // 1.8 m: the paper's figures are lost; a table-top area
     double height = 12.0;    // 1.2 m
     double line_width = 0.2; // 2 cm of black tape
-    double corner_radius = 2.0; // rounded corners, 20 cm: a front-sensor P-follower cannot take a square one
+    double corner_radius = 2.0;
+    // What the floor sensor reads past the line (white inside reads 75). The
+    // area is a white board on a darker floor: from outside the line there is
+    // no second white edge to follow (docs/simulator.md).
+    double outside_light = 15.0; // rounded corners, 20 cm: a front-sensor P-follower cannot take a square one
     // The hive stands in the bottom-right corner, over the line: a robot
     // following the line either way meets it, and backing out of the home area
     // (3 s at power 30, 45 cm) along the line stays inside (docs/simulator.md).

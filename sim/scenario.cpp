@@ -184,6 +184,7 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
         r.number("height_cm", a.height, 20, 100000, kCm);
         r.number("line_width_cm", a.line_width, 0.1, 100, kCm);
         r.number("corner_radius_cm", a.corner_radius, 0, 100000, kCm);
+        r.number("outside_light", a.outside_light, 0, 100);
         r.integer("random_obstacles", random_obstacles, 0, 1000);
         r.integer("random_objects", random_objects, 0, 1000);
         double size = obstacle_half * 2 / kCm;

@@ -118,9 +118,11 @@ bool World::in_jaws(Vec p) const {
 }
 
 double World::floor_light_at(Vec p) const {
-    const double d = std::abs(line_distance(arena_, p));
+    const double signed_d = line_distance(arena_, p);
+    const double d = std::abs(signed_d);
     const double t = std::clamp((d - arena_.line_width / 2) / (2 * kBlend) + 0.5, 0.0, 1.0);
-    return kBlack + (kWhite - kBlack) * t;
+    const double beyond = signed_d > 0 ? arena_.outside_light : kWhite; // the floor past the line
+    return kBlack + (beyond - kBlack) * t;
 }
 
 bool World::escaped() const {

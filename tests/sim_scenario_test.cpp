@@ -84,7 +84,7 @@ TEST(Scenario, DefaultTomlIsTheBuiltInMission) {
 
 TEST(Scenario, ListedObjectsReplaceTheRandomOnesAndTheSeedCanBeOverridden) {
     const Scenario crowded = load_scenario(kDir + "/home-crowded.toml");
-    EXPECT_EQ(crowded.arena.objects.size(), 8u);
+    EXPECT_EQ(crowded.arena.objects.size(), 9u);
     EXPECT_TRUE(crowded.arena.obstacles.empty());
     const Scenario a = parse_scenario("seed = 5\n", "s.toml");
     const std::uint64_t seven = 7;
