@@ -14,6 +14,7 @@ struct Backoff : Leaf<Phase::Backoff> { static constexpr const char* name = "Bac
 struct Turn : Leaf<Phase::Turn> { static constexpr const char* name = "Turn"; };
 struct Straight : Leaf<Phase::Straight> { static constexpr const char* name = "Straight"; };
 struct EdgeFollow : Leaf<Phase::EdgeFollow> { static constexpr const char* name = "EdgeFollow"; };
+struct Align : Leaf<Phase::Align> { static constexpr const char* name = "Align"; };
 struct Rest : Leaf<Phase::Rest> { static constexpr const char* name = "Rest"; };
 struct Stopped : Leaf<Phase::Stopped> { static constexpr const char* name = "Stopped"; };
 struct Grasp : Leaf<Phase::Grasp> {

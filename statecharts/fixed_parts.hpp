@@ -23,7 +23,9 @@ struct AvoidEdges_ : Machine<AvoidEdges_<Extra...>> {
     struct transition_table : boost::mpl::vector<
         //  source    target   guard
         Go< Backoff,  Turn,    all<backoff_done, Extra...> >,
-        Go< Turn,     Backoff, all<obstacle, no<edge>, Extra...> >
+        // a turn that brings the line under the (front) sensor backs off from it
+        // again instead of turning the sensor out past the line
+        Go< Turn,     Backoff, all<any<edge, obstacle>, Extra...> >
     > {};
 };
 
@@ -52,14 +54,36 @@ struct Search_ : Machine<Search_> {
     struct transition_table : boost::mpl::vector<
         //  source   target   guard
         Go< Wander,         AvoidEdges,    all<R<N::N2>, edge, no<batt_low>> >,
-        Go< Wander,         AvoidObstacle, all<R<N::N2>, obstacle, no<edge>, no<batt_low>> >,
+        // any touch starts one backoff and turn, at home too (the hive itself presses
+        // the bumper); only the restarts inside the avoid ignore a touch at home
+        Go< Wander,         AvoidObstacle, all<R<N::N2>, touch, no<edge>, no<batt_low>> >,
         Go< AvoidEdges,     Wander,        all<turn_done, no<batt_low>> >,
         Go< AvoidObstacle,  Wander,        all<turn_done, no<batt_low>> >
     > {};
 };
 using Search = Sub<Search_>;
 
-using Return = Sub<Return_<ReturnAvoid, all<edge, no<obstacle>>, all<obstacle, R<N::N7>>>>;
+// Scan for Hive, with the line met at any angle: the straight run ends facing
+// the line, and a left turn in place (Align, turn_s) puts the line on the
+// robot's right, the side edge following keeps it on. Straight into edge
+// following, a steep approach crosses the 2 cm line, or meets it from the
+// wrong side, and follows it from outside the area (docs/fixed-chart.md).
+template <class Avoid, class LineSeen, class Bumped>
+struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
+    static constexpr const char* name = "Return";
+    static constexpr Mission mission = Mission::CollectObject; // when carrying
+    static constexpr bool heads_home = true;
+    using initial_state = Straight;
+    struct transition_table : boost::mpl::vector<
+        //  source      target      guard
+        Go< Straight,   Align,      LineSeen >,
+        Go< Straight,   Avoid,      Bumped >,
+        Go< Align,      EdgeFollow, turn_done >,
+        Go< EdgeFollow, Avoid,      Bumped >,
+        Go< Avoid,      Straight,   turn_done >
+    > {};
+};
+using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<obstacle>>, all<obstacle, R<N::N7>>>>;
 
 using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;

@@ -41,7 +41,7 @@ void collect_one(Drive& d) {
     EXPECT_GT(d.last.gripper, 0) << "Grasp closes the gripper";
     ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
     EXPECT_EQ(d.last, (MotorCommand{30, 30, 0})) << "straight run to the line";
-    ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), 0.1));
+    ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), 1.2));
     d.run(2.0, World{}.object().far().white());
     ASSERT_TRUE(d.until("Release", field().object().hive(), 0.1));
     d.run(0.1, field().object().hive());
@@ -95,7 +95,7 @@ TEST_P(BothCharts, BatteryLowReturnsAndStopsAtHome) {
     d.run(2.0, field());
     d.tick(field().battery(6900));
     EXPECT_EQ(d.c.state_path(), "BatteryLow/Return/Straight");
-    ASSERT_TRUE(d.until("BatteryLow/Return/EdgeFollow", field().line().battery(6950), 0.1));
+    ASSERT_TRUE(d.until("BatteryLow/Return/EdgeFollow", field().line().battery(6950), 1.2));
     ASSERT_TRUE(d.until("BatteryLow/Stopped", field().hive().battery(6950), 0.1));
     // The voltage recovers once the motors stop; battery low is latched.
     d.run(30.0, field().hive().battery(7400));
@@ -139,7 +139,7 @@ TEST(FixedChart, WorkOverReturnsRestsTwoMinutesThenWandersAgain) {
     ASSERT_TRUE(d.until("Night/Return/Straight", field(), 301));
     EXPECT_NEAR(d.t, 300.0, 0.05);
     EXPECT_EQ(d.c.last_negotiator(), "N3");
-    ASSERT_TRUE(d.until("Night/Return/EdgeFollow", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Night/Return/EdgeFollow", field().line(), 1.2));
     d.run(3.0, field().line());
     EXPECT_EQ(d.c.state_path(), "Night/Return/EdgeFollow") << "no rest away from home";
     ASSERT_TRUE(d.until("Night/Rest", field().hive(), 0.1));
@@ -161,8 +161,44 @@ TEST(FixedChart, LeavesACrowdedHomeArea) {
     ASSERT_TRUE(d.until("Release", field().object().hive().touch()));
     ASSERT_TRUE(d.until("Search/Wander", field().object().hive().touch(), 6.0))
         << "stuck at " << d.c.state_path();
-    d.run(5.0, field().object().hive().touch());
-    EXPECT_EQ(d.c.state_path(), "Search/Wander") << "delivered objects are neither obstacle nor new stuff";
+    // Held against the delivered objects it backs off and turns, then wanders,
+    // again and again (each round moves it): never a grasp, never a trap.
+    for (int i = 0; i < 250; ++i) {
+        d.tick(field().object().hive().touch());
+        ASSERT_EQ(d.c.state_path().rfind("Search/", 0), 0u) << "delivered objects are not new stuff: " << d.c.state_path();
+    }
+}
+
+TEST(FixedChart, MeetingTheLineTurnsLeftForOneSecondBeforeFollowingIt) {
+    // Facing the line, a left turn puts it on the robot's right, the side the
+    // edge follower keeps it on (docs/fixed-chart.md row 15).
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Grasp", field().object()));
+    ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
+    ASSERT_TRUE(d.until("Return/Align", field().object().line(), 0.1));
+    d.run(0.1, field().object().line());
+    EXPECT_EQ(d.last, (MotorCommand{-Params{}.turn_power, Params{}.turn_power, 0})) << "turning left in place";
+    EXPECT_NEAR(d.time_in("Return/Align", field().object().line()), 0.9, 0.05);
+    EXPECT_EQ(d.c.state_path(), "Return/EdgeFollow");
+}
+
+TEST(FixedChart, ATurnThatMeetsTheLineBacksOffAgain) {
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Turn", field(), 3.1));
+    d.tick(field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "the sensor is not turned out past the line";
+}
+
+TEST(FixedChart, ATouchAtHomeWhileWanderingBacksOffOnce) {
+    // Pressing the hive itself must not pin the robot against it.
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Search/AvoidObstacle/Backoff", field().hive().touch(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidObstacle/Turn", field().hive().touch(), 3.1));
+    ASSERT_TRUE(d.until("Search/Wander", field().hive().touch(), 1.1)) << "no restart at home: " << d.c.state_path();
 }
 
 TEST(FixedChart, EdgeDuringAnObstacleBackoffEndsTheBackoff) {

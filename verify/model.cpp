@@ -5,7 +5,8 @@ namespace forager::verify {
 std::optional<Pred> timer_of(Phase p) {
     switch (p) {
     case Phase::Backoff: return Pred::backoff_done;
-    case Phase::Turn: return Pred::turn_done;
+    case Phase::Turn:
+    case Phase::Align: return Pred::turn_done;
     case Phase::Grasp:
     case Phase::Release: return Pred::grip_done;
     case Phase::Rest: return Pred::rest_over;

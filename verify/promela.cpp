@@ -120,7 +120,7 @@ std::string to_promela(const ChartGraph& g) {
     for (const auto& n : g.named) o << "#define " << n.name << " (" << n.expr << ")\n";
     o << "\n/* leaves by phase, ways home, and the progress rows */\n";
     for (Phase ph : {Phase::Wander, Phase::Backoff, Phase::Turn, Phase::Grasp, Phase::Straight, Phase::EdgeFollow,
-                     Phase::Release, Phase::Rest, Phase::Stopped}) {
+                     Phase::Align, Phase::Release, Phase::Rest, Phase::Stopped}) {
         std::string name = phase_name(ph);
         std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
         o << "#define IS_" << name << "(x) " << set_macro(g, [ph](const StateInfo& s) { return s.phase == ph; }) << "\n";

@@ -10,6 +10,7 @@ const char* phase_name(Phase p) {
     case Phase::Grasp: return "Grasp";
     case Phase::Straight: return "Straight";
     case Phase::EdgeFollow: return "EdgeFollow";
+    case Phase::Align: return "Align";
     case Phase::Release: return "Release";
     case Phase::Rest: return "Rest";
     case Phase::Stopped: return "Stopped";
@@ -23,7 +24,8 @@ bool wheels_turn(Phase p) {
     case Phase::Backoff:
     case Phase::Turn:
     case Phase::Straight:
-    case Phase::EdgeFollow: return true;
+    case Phase::EdgeFollow:
+    case Phase::Align: return true;
     case Phase::Grasp:
     case Phase::Release:
     case Phase::Rest:

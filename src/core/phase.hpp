@@ -12,6 +12,7 @@ enum class Phase : std::uint8_t {
     Grasp,      // close the gripper for grip_s
     Straight,   // straight run until the black line
     EdgeFollow, // proportional line following until the hive
+    Align,      // turn left for turn_s where the straight run met the line (fixed)
     Release,    // open the gripper for grip_s
     Rest,       // motors off for rest_s
     Stopped,    // motors off for good (battery low, at home)

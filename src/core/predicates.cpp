@@ -40,7 +40,7 @@ Predicates sense(const Readings& r, const Clocks& c, const Params& p) {
     // never be true outside a backoff (an assumption the checker relies on).
     out.set(Pred::rest_over, c.phase == Phase::Rest && c.phase_s >= p.rest_s);
     out.set(Pred::backoff_done, c.phase == Phase::Backoff && c.phase_s >= p.backoff_s);
-    out.set(Pred::turn_done, c.phase == Phase::Turn && c.phase_s >= p.turn_s);
+    out.set(Pred::turn_done, (c.phase == Phase::Turn || c.phase == Phase::Align) && c.phase_s >= p.turn_s);
     out.set(Pred::grip_done,
             (c.phase == Phase::Grasp || c.phase == Phase::Release) && c.phase_s >= p.grip_s);
     return out;

@@ -67,7 +67,10 @@ awk -F, 'NR > 1 && $8 == 1 && $11 ~ /AvoidEdges\/Backoff|AvoidObstacle\/Backoff/
 # From the first low reading on: no more searching, the way home in order.
 order=$(awk -F, 'NR > 1 && $9 < 7000 { print $11 }' "$trace" | uniq | tr '\n' ' ')
 case "$order" in
-  "BatteryLow/Return/Straight BatteryLow/Return/EdgeFollow BatteryLow/Stopped ") ;;
+  # fixed turns left where the straight run meets the line (Align) before
+  # following it; the hive may be seen during the turn
+  "BatteryLow/Return/Straight BatteryLow/Return/Align BatteryLow/Return/EdgeFollow BatteryLow/Stopped " | \
+  "BatteryLow/Return/Straight BatteryLow/Return/Align BatteryLow/Stopped ") ;;
   *) fail "after the battery went low the states were: $order" ;;
 esac
 awk -F, 'NR > 1 && $11 == "BatteryLow/Stopped" && ($12 != 0 || $13 != 0 || $14 != 0) { exit 1 }' "$trace" ||

@@ -32,6 +32,7 @@ MotorCommand Avoid::act(Phase phase, const Params& p) const {
 
 MotorCommand scan_for_hive(Phase phase, const Readings& r, const Params& p) {
     if (phase == Phase::EdgeFollow) return edge_following(r.floor_light, p);
+    if (phase == Phase::Align) return basic::turn_left(p.turn_power);
     return basic::forward(p.straight_power);
 }
 
