@@ -17,6 +17,7 @@ struct RobotSpec {
     double jaws_depth = 0.6;       // gripper opening in front of the body ...
     double jaws_half_width = 0.45; // ... 9 cm wide
     double bumper_depth = 0.2;     // touch bumpers at the front corners, beside the jaws
+    double touch_force_n = 0.5;    // pressed at this push (a free 10 g object slides at 0.04 N)
     double us_half_angle_deg = 10; // ultrasonic cone
     // The ultrasonic looks slightly upward (paper, section 4): it sees the tall
     // hive, not the low obstacle, so "< 50 cm" means the hive.

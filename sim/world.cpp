@@ -91,9 +91,20 @@ World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
     const double bx = spec.length / 2 + spec.bumper_depth / 2;
     const double side = (spec.width / 2 - spec.jaws_half_width) / 2;
     const double by = spec.jaws_half_width + side;
-    for (double sign : {1.0, -1.0}) add_box(robot_, spec.bumper_depth / 2, side, {bx, sign * by}, kBumper, true, 0);
+    for (double sign : {1.0, -1.0}) add_box(robot_, spec.bumper_depth / 2, side, {bx, sign * by}, kBumper, false, 0);
+    bumper_contacts_.world = this;
+    world_->SetContactListener(&bumper_contacts_);
     for (b2Fixture* f = robot_->GetFixtureList(); f; f = f->GetNext())
         if (kind_of(f) == kBumper) bumpers_.push_back(f);
+}
+
+void World::BumperForce::PostSolve(b2Contact* contact, const b2ContactImpulse* imp) {
+    const b2Fixture* a = contact->GetFixtureA();
+    const b2Fixture* b = contact->GetFixtureB();
+    if (kind_of(b) == kBumper) std::swap(a, b);
+    if (kind_of(a) != kBumper || kind_of(b) == kRobot || kind_of(b) == kBumper) return;
+    if (world->held_ >= 0 && kind_of(b) == kObjectBase + static_cast<std::uintptr_t>(world->held_)) return;
+    for (int i = 0; i < imp->count; ++i) impulse += imp->normalImpulses[i];
 }
 
 Pose World::pose() const {
@@ -180,7 +191,9 @@ void World::step(double dt, const MotorCommand& cmd) {
     }
     const double load = (std::abs(cmd.left) + std::abs(cmd.right)) / 200.0 + std::abs(cmd.gripper) / 400.0;
     battery_mv_ -= spec_.battery_drain_mv_s * load * dt;
+    bumper_contacts_.impulse = 0;
     world_->Step(static_cast<float>(dt), 8, 3);
+    bumper_force_n_ = bumper_contacts_.impulse / dt / 10.0; // kg dm/s^2 -> N
 }
 
 Readings World::sense() {
@@ -204,15 +217,7 @@ Readings World::sense() {
     }
     r.ultrasonic_cm = nearest >= 1.0 ? 255.0 : std::clamp(nearest * range * 10.0 + gaussian(noise_, spec_.us_noise_cm), 0.0, 255.0);
 
-    for (const b2Contact* c = world_->GetContactList(); c && !r.touch; c = c->GetNext()) {
-        if (!c->IsTouching()) continue;
-        const b2Fixture* a = c->GetFixtureA();
-        const b2Fixture* b = c->GetFixtureB();
-        if (kind_of(b) == kBumper) std::swap(a, b);
-        if (kind_of(a) != kBumper || kind_of(b) == kRobot || kind_of(b) == kBumper) continue;
-        if (held_ >= 0 && kind_of(b) == kObjectBase + static_cast<std::uintptr_t>(held_)) continue;
-        r.touch = true;
-    }
+    r.touch = bumper_force_n_ >= spec_.touch_force_n;
     r.battery_mv = std::max(battery_mv_, 0.0);
     return r;
 }

@@ -1,5 +1,8 @@
 #pragma once
 // The Box2D world of one mission: top-down, zero gravity, fixed time step.
+// The touch bumpers are solid and press at a force threshold: a lone 10 g
+// object slides away from them, one jammed against the hive, a pile or the
+// obstacle presses them (the paper's crowded home area).
 // Objects drag on the floor through friction joints to a ground body (Box2D's
 // top-down friction); the robot's wheels cancel its sideways velocity each
 // step up to the traction limit. Deterministic for a given arena and seed.
@@ -40,6 +43,14 @@ public:
     bool escaped() const;
 
 private:
+    // Sums the normal impulse the bumpers take from anything but the robot and
+    // the object it holds, over one physics step.
+    struct BumperForce : b2ContactListener {
+        const World* world = nullptr;
+        double impulse = 0;
+        void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override;
+    };
+
     Vec to_world(double bx, double by) const;
     bool in_jaws(Vec p) const;
     double floor_light_at(Vec p) const;
@@ -54,6 +65,8 @@ private:
     std::vector<b2Body*> objects_;
     std::vector<b2Fixture*> bumpers_;
     b2Joint* grip_ = nullptr;
+    BumperForce bumper_contacts_;
+    double bumper_force_n_ = 0; // over the last step
     int held_ = -1;
     double wheel_l_ = 0, wheel_r_ = 0; // actual wheel rim speeds
     double target_l_ = 0, target_r_ = 0;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "sim/mission.hpp"
 #include "sim/scenario.hpp"
 
 using namespace forager::sim;
@@ -94,5 +95,26 @@ TEST(Scenario, ListedObjectsReplaceTheRandomOnesAndTheSeedCanBeOverridden) {
     EXPECT_NE(a.arena.objects[0].x, b.arena.objects[0].x);
     const Scenario near = load_scenario(kDir + "/obstacle-near-line.toml");
     EXPECT_EQ(near.arena.objects.size(), 3u);
-    EXPECT_DOUBLE_EQ(near.arena.obstacles.at(0).center.y, -3.9);
+    EXPECT_DOUBLE_EQ(near.arena.obstacles.at(0).center.y, -2.5);
+}
+
+// The shipped scenarios' outcomes (docs/simulator.md).
+namespace {
+MissionResult run_scenario(const std::string& file, const std::string& chart) {
+    const Scenario sc = load_scenario(kDir + "/" + file);
+    MissionOptions opt;
+    opt.chart = chart;
+    opt.duration_s = sc.duration_s;
+    return run_mission(sc.arena, sc.params, sc.robot, opt);
+}
+} // namespace
+
+TEST(ScenarioOutcome, ObstacleNearTheLinePushesPaperOutButNotFixed) {
+    const MissionResult paper = run_scenario("obstacle-near-line.toml", "paper");
+    EXPECT_TRUE(paper.has("escaped")) << "the edge restarts paper's backoff until it is out";
+    ASSERT_FALSE(paper.failures.empty());
+    EXPECT_LT(paper.failures.front().t, 10.0) << "on the first backoff";
+    const MissionResult fixed = run_scenario("obstacle-near-line.toml", "fixed");
+    EXPECT_FALSE(fixed.has("escaped"));
+    EXPECT_GE(fixed.delivered, 1);
 }
