@@ -14,9 +14,12 @@ target_link_libraries(forager_scenario PRIVATE tomlplusplus::tomlplusplus forage
 add_library(forager_sim STATIC
   world.cpp
   mission.cpp
-  report.cpp)
+  report.cpp
+  sweep.cpp
+  sweep_report.cpp)
 target_include_directories(forager_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forager_sim PUBLIC forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json PRIVATE forager_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(forager_sim PUBLIC forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json Threads::Threads PRIVATE forager_warnings)
 
 # libFuzzer over the scenario parser: a clang tree of its own (tests/fuzz/).
 option(FORAGER_FUZZ "build tests/fuzz/scenario_fuzz (clang, libFuzzer + ASan)" OFF)

@@ -22,5 +22,6 @@ add_executable(forager
   cli/atomic_file.cpp
   cli/cmd_chart.cpp
   cli/cmd_check.cpp
-  cli/cmd_sim.cpp)
+  cli/cmd_sim.cpp
+  cli/cmd_sweep.cpp)
 target_link_libraries(forager PRIVATE forager_sim forager_verify forager_charts forager_core CLI11::CLI11 forager_warnings)

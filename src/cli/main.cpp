@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
         forager::cli::add_summary(app),
         forager::cli::add_check(app),
         forager::cli::add_sim(app),
+        forager::cli::add_sweep(app),
+        forager::cli::add_report(app),
     };
     try {
         app.parse(argc, argv);

@@ -73,4 +73,27 @@ grep -q "unknown.toml:3:1: unknown key 'arena.widht_cm'" "$tmp/err" || fail "sce
 [ ! -e "$tmp/u.csv" ] && [ ! -e "$tmp/u.json" ] && [ ! -e "$tmp/u.csv.tmp" ] || fail "a bad scenario wrote files"
 usage sim --scenario "$tmp/none.toml"
 "$forager" sim --duration 5 --scenario "$(dirname "$0")/../../scenarios/default.toml" >/dev/null || fail "sim default.toml"
+# sweep: one line per seed, resumable, shards, interrupted by SIGINT leaves a valid file.
+"$forager" sweep --seeds 1-4 --duration 60 --jobs 2 --out "$tmp/s.jsonl" 2>"$tmp/sw.err" || fail "sweep: $(cat "$tmp/sw.err")"
+[ "$(wc -l <"$tmp/s.jsonl")" -eq 4 ] || fail "sweep wrote $(wc -l <"$tmp/s.jsonl") lines, want 4"
+[ "$(grep -o '"seed":[0-9]*' "$tmp/s.jsonl" | tr -d '"seed:' | tr '\n' ' ')" = "1 2 3 4 " ] || fail "sweep lines not in seed order"
+"$forager" sweep --seeds 1-6 --duration 60 --jobs 2 --out "$tmp/s.jsonl" 2>"$tmp/sw.err" || fail "sweep resume"
+grep -q "^forager sweep: 2 missions" "$tmp/sw.err" || fail "resume ran: $(cat "$tmp/sw.err")"
+"$forager" sweep --seeds 1-6 --shard 2/3 --duration 60 --chart paper --out "$tmp/sh.jsonl" 2>/dev/null || fail "sweep --shard"
+[ "$(grep -o '"seed":[0-9]*' "$tmp/sh.jsonl" | tr -d '"seed:' | tr '\n' ' ')" = "2 5 " ] || fail "shard 2/3 of 1-6: $(cat "$tmp/sh.jsonl")"
+usage sweep --seeds 5-1 --out "$tmp/x.jsonl"
+usage sweep --seeds 1-3 --shard 4/3 --out "$tmp/x.jsonl"
+timeout --preserve-status -s INT 2 "$forager" sweep --seeds 1-500 --jobs 2 --out "$tmp/int.jsonl" 2>/dev/null; rc=$?
+[ "$rc" -eq 130 ] || fail "interrupted sweep exited $rc, want 130"
+n=$(wc -l <"$tmp/int.jsonl")
+python3 -c "import json,sys; [json.loads(l) for l in open(sys.argv[1])]" "$tmp/int.jsonl" || fail "interrupted sweep left a bad file"
+"$forager" sweep --seeds 1-$((n + 2)) --jobs 2 --out "$tmp/int.jsonl" 2>"$tmp/sw.err" || fail "resume after SIGINT"
+grep -q "^forager sweep: 2 missions" "$tmp/sw.err" || fail "resume after SIGINT ran: $(cat "$tmp/sw.err")"
+# report: both charts side by side; a bad line is named with file:line.
+"$forager" report "$tmp/s.jsonl" "$tmp/sh.jsonl" --md "$tmp/r.md" >"$tmp/r.txt" || fail "report"
+grep -q "^fixed: 6 missions" "$tmp/r.txt" && grep -q "^paper: 2 missions" "$tmp/r.txt" || fail "report: $(cat "$tmp/r.txt")"
+grep -q "paper, Table 2 | 1 | - | 9 of 9 | 225 s" "$tmp/r.md" || fail "report --md"
+printf '{"seed": 1}\n' >>"$tmp/sh.jsonl"
+usage report "$tmp/sh.jsonl"
+grep -q "sh.jsonl:3: no 'chart'" "$tmp/err" || fail "report bad line: $(cat "$tmp/err")"
 echo "cli usage: ok"

@@ -1,0 +1,115 @@
+#include "sim/sweep.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/mission.hpp"
+#include "sim/report.hpp"
+#include "sim/scenario.hpp"
+
+namespace forager::sim {
+
+std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario) {
+    std::set<std::uint64_t> done;
+    std::ifstream in(out, std::ios::binary);
+    if (!in) return done;
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    std::size_t pos = 0, line_no = 0, good_end = 0;
+    while (pos < text.size()) {
+        const std::size_t nl = text.find('\n', pos);
+        ++line_no;
+        if (nl == std::string::npos) break; // cut short: dropped below
+        const std::string line = text.substr(pos, nl - pos);
+        pos = nl + 1;
+        if (line.empty()) {
+            good_end = pos;
+            continue;
+        }
+        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_discarded() || !j.is_object() || !j.contains("seed") || !j.contains("chart") || !j["seed"].is_number_unsigned())
+            throw std::runtime_error(out + ":" + std::to_string(line_no) + ": not a mission record");
+        if (j["chart"] == chart && j.value("scenario", std::string()) == scenario) done.insert(j["seed"].get<std::uint64_t>());
+        good_end = pos;
+    }
+    if (good_end < text.size()) { // an interrupted last line: cut it away
+        std::ofstream trunc(out, std::ios::binary | std::ios::trunc);
+        trunc.write(text.data(), static_cast<std::streamsize>(good_end));
+        if (!trunc) throw std::runtime_error("cannot rewrite '" + out + "'");
+    }
+    return done;
+}
+
+std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
+                      const std::function<void(const SweepProgress&)>& progress) {
+    if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
+        throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
+    const auto done = seeds_done(opt.out, opt.chart, opt.scenario);
+    std::vector<std::uint64_t> todo;
+    for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
+         s += static_cast<std::uint64_t>(opt.shard_count))
+        if (!done.count(s)) todo.push_back(s);
+    // Loading the scenario once, up front, reports a bad file before any work.
+    if (!opt.scenario.empty()) load_scenario(opt.scenario);
+
+    std::ofstream out(opt.out, std::ios::binary | std::ios::app);
+    if (!out) throw std::runtime_error("cannot write '" + opt.out + "'");
+
+    const auto t0 = std::chrono::steady_clock::now();
+    std::mutex mu;
+    std::map<std::size_t, std::string> finished; // index in todo -> its line, until written in order
+    std::size_t next_write = 0, written = 0;
+    std::atomic<std::size_t> next_take{0};
+    std::exception_ptr failure;
+
+    auto worker = [&]() {
+        for (;;) {
+            if (stop.load()) return;
+            const std::size_t i = next_take.fetch_add(1);
+            if (i >= todo.size()) return;
+            std::string line;
+            try {
+                const std::uint64_t seed = todo[i];
+                const Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
+                MissionOptions mo;
+                mo.chart = opt.chart;
+                mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
+                nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
+                j["scenario"] = opt.scenario;
+                j["duration_s"] = mo.duration_s;
+                line = j.dump() + "\n";
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mu);
+                if (!failure) failure = std::current_exception();
+                return;
+            }
+            std::lock_guard<std::mutex> lock(mu);
+            finished[i] = std::move(line);
+            // Lines go out in seed order: the file is the same whatever the thread timing.
+            while (!finished.empty() && finished.begin()->first == next_write) {
+                out << finished.begin()->second << std::flush;
+                finished.erase(finished.begin());
+                ++next_write;
+                ++written;
+            }
+            if (progress)
+                progress({written, todo.size(),
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int k = 0; k < std::max(1, opt.jobs); ++k) threads.emplace_back(worker);
+    for (auto& th : threads) th.join();
+    if (!out) throw std::runtime_error("cannot write '" + opt.out + "'");
+    if (failure) std::rethrow_exception(failure);
+    return written;
+}
+
+} // namespace forager::sim

@@ -1,0 +1,38 @@
+#pragma once
+// Sweeps: one mission per seed, in parallel threads (one Box2D world each,
+// nothing shared), one JSON line per mission, resumable.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+
+namespace forager::sim {
+
+struct SweepOptions {
+    std::uint64_t first_seed = 1, last_seed = 1; // inclusive
+    std::string chart = "fixed";
+    std::string scenario;  // empty: the built-in mission
+    double duration_s = 0; // 0: the scenario's
+    int jobs = 1;
+    int shard_index = 1, shard_count = 1; // --shard I/N: seeds first + (I-1), first + (I-1) + N, ...
+    std::string out;                      // JSON lines, appended
+};
+
+struct SweepProgress {
+    std::size_t done = 0, total = 0;
+    double elapsed_s = 0;
+};
+
+// The seeds already in `out` for this chart and scenario. A last line cut
+// short (an interrupted write) is dropped from the file; any other line that
+// is not a mission record throws std::runtime_error naming file:line.
+std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario);
+
+// Runs the missions not yet in `out`, appending their lines in seed order.
+// Stops taking new seeds once `stop` is set (SIGINT); the file stays valid.
+// Returns the number of missions run.
+std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
+                      const std::function<void(const SweepProgress&)>& progress);
+
+} // namespace forager::sim

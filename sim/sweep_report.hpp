@@ -1,0 +1,34 @@
+#pragma once
+// `forager report`: sweep results summarised per chart and scenario, beside
+// the paper's Table 2.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace forager::sim {
+
+struct SweepGroup {
+    std::string chart, scenario;
+    int missions = 0;
+    int complete = 0; // every object delivered, no escape, stuck or battery stop
+    long delivered = 0, objects = 0;
+    std::map<std::string, int> missions_with; // failure kind -> missions that had it
+    std::vector<double> collection_s;         // every delivered object's time
+};
+
+struct Stats {
+    std::size_t n = 0;
+    double mean = 0, median = 0, p90 = 0, ci95 = 0; // ci95: half-width of the mean's 95% interval
+};
+Stats stats_of(std::vector<double> v);
+// Wilson's 95% interval for k successes in n trials.
+std::pair<double, double> wilson95(int k, int n);
+
+// Reads JSON-lines files written by `forager sweep`; throws std::runtime_error
+// naming file:line for a line that is not a mission record.
+std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files);
+
+std::string format_sweeps(const std::vector<SweepGroup>& groups);
+std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups);
+
+} // namespace forager::sim

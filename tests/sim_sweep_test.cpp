@@ -1,0 +1,113 @@
+// Sweeps and their report: resuming, shards, and the statistics by hand.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sim/sweep.hpp"
+#include "sim/sweep_report.hpp"
+
+using namespace forager::sim;
+
+namespace {
+std::string temp_path(const std::string& name) { return "/tmp/forager-sweep-" + std::to_string(getpid()) + "-" + name; }
+std::string slurp(const std::string& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+} // namespace
+
+TEST(SweepStats, MeanMedianP90AndConfidenceByHand) {
+    const Stats s = stats_of({4, 1, 3, 2, 10});
+    EXPECT_DOUBLE_EQ(s.mean, 4.0);
+    EXPECT_DOUBLE_EQ(s.median, 3.0);
+    EXPECT_NEAR(s.p90, 7.6, 1e-9); // between 4 and 10 at 0.9 * 4 = 3.6
+    // sd = sqrt((0 + 9 + 1 + 4 + 36) / 4) = sqrt(12.5); 1.96 * sd / sqrt(5)
+    EXPECT_NEAR(s.ci95, 1.96 * std::sqrt(12.5) / std::sqrt(5.0), 1e-9);
+    const auto [lo, hi] = wilson95(5, 10);
+    EXPECT_NEAR(lo, 0.2366, 1e-4);
+    EXPECT_NEAR(hi, 0.7634, 1e-4);
+}
+
+TEST(Sweep, ResumesAndCutsAnInterruptedLastLine) {
+    const std::string out = temp_path("a.jsonl");
+    std::remove(out.c_str());
+    SweepOptions o;
+    o.first_seed = 1;
+    o.last_seed = 3;
+    o.duration_s = 20;
+    o.jobs = 2;
+    o.out = out;
+    const std::atomic<bool> stop{false};
+    EXPECT_EQ(run_sweep(o, stop, nullptr), 3u);
+    EXPECT_EQ(run_sweep(o, stop, nullptr), 0u) << "every seed is in the file";
+    { // a write cut short by a kill
+        std::ofstream app(out, std::ios::app);
+        app << "{\"chart\":\"fixed\",\"seed\":4,\"deliv";
+    }
+    o.last_seed = 4;
+    EXPECT_EQ(seeds_done(out, "fixed", "").size(), 3u);
+    EXPECT_EQ(run_sweep(o, stop, nullptr), 1u);
+    const auto groups = read_sweeps({out});
+    ASSERT_EQ(groups.size(), 1u);
+    EXPECT_EQ(groups[0].missions, 4);
+    EXPECT_EQ(groups[0].objects, 36);
+    std::remove(out.c_str());
+}
+
+TEST(Sweep, SameSeedsSameLinesWhateverTheJobs) {
+    const std::string a = temp_path("j1.jsonl"), b = temp_path("j2.jsonl");
+    std::remove(a.c_str());
+    std::remove(b.c_str());
+    const std::atomic<bool> stop{false};
+    SweepOptions o;
+    o.first_seed = 5;
+    o.last_seed = 8;
+    o.duration_s = 30;
+    o.out = a;
+    o.jobs = 1;
+    run_sweep(o, stop, nullptr);
+    o.out = b;
+    o.jobs = 3;
+    run_sweep(o, stop, nullptr);
+    // Identical but for the wall time each mission took.
+    const auto strip = [](std::string s) {
+        std::string r;
+        std::istringstream in(s);
+        for (std::string line; std::getline(in, line);) r += line.substr(0, line.find("\"wall_s\"")) + "\n";
+        return r;
+    };
+    EXPECT_EQ(strip(slurp(a)), strip(slurp(b)));
+    std::remove(a.c_str());
+    std::remove(b.c_str());
+}
+
+TEST(Sweep, AStoppedSweepWritesNothingHalfDone) {
+    const std::string out = temp_path("stop.jsonl");
+    std::remove(out.c_str());
+    SweepOptions o;
+    o.first_seed = 1;
+    o.last_seed = 50;
+    o.out = out;
+    const std::atomic<bool> stop{true};
+    EXPECT_EQ(run_sweep(o, stop, nullptr), 0u);
+    EXPECT_EQ(slurp(out), "");
+    std::remove(out.c_str());
+}
+
+TEST(SweepReport, ABadLineIsNamed) {
+    const std::string out = temp_path("bad.jsonl");
+    { std::ofstream(out) << "\n{\"chart\": \"fixed\"}\n"; }
+    try {
+        read_sweeps({out});
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), out + ":2: no 'delivered'");
+    }
+    std::remove(out.c_str());
+}
