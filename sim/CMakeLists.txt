@@ -16,6 +16,9 @@ add_library(forager_sim STATIC
   mission.cpp
   report.cpp
   sweep.cpp
+  recording.cpp
+  svg.cpp
+  replay_html.cpp
   sweep_report.cpp)
 target_include_directories(forager_sim PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

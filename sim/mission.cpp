@@ -64,6 +64,9 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     MotorCommand cmd;
     double next_control = 0;
     double outside_since = -1; // when the robot was last seen leaving the area
+    double next_record = 0;
+    res.recording.arena = arena;
+    res.recording.title = "forager sim --chart " + opt.chart + " --seed " + std::to_string(params.seed);
     double t = 0;
     Vec last{arena.robot_start};
     while (t < opt.duration_s) {
@@ -74,6 +77,30 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             const std::string& path = controller.state_path();
             res.time_in[top_of(path)] += opt.control_dt;
             const Pose p = world.pose();
+            if (opt.record_every_s > 0 && t + 1e-9 >= next_record) {
+                next_record += opt.record_every_s;
+                Frame f;
+                f.t = t;
+                f.x = p.x;
+                f.y = p.y;
+                f.heading = p.heading;
+                f.state = res.recording.state_index(path);
+                f.held = world.held_object();
+                f.floor_light = r.floor_light;
+                f.gripper_light = r.gripper_light;
+                f.ultrasonic_cm = r.ultrasonic_cm;
+                f.battery_mv = r.battery_mv;
+                f.touch = r.touch;
+                f.predicates = to_string(controller.predicates());
+                f.left = cmd.left;
+                f.right = cmd.right;
+                f.gripper = cmd.gripper;
+                res.recording.frames.push_back(f);
+                for (std::size_t i = 0; i < world.object_count(); ++i) {
+                    res.recording.objects.push_back(world.object(i).x);
+                    res.recording.objects.push_back(world.object(i).y);
+                }
+            }
             if (trace.is_open())
                 write_trace_row(trace, {t, TracePose{p.x, p.y, p.heading}, r, controller.predicates(), path, cmd});
             const bool resting = controller.clocks().phase == Phase::Rest || controller.clocks().phase == Phase::Stopped;
@@ -100,7 +127,11 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         last = {p.x, p.y};
 
         const int held = world.held_object();
-        if (held >= 0 && held_before < 0 && home.count(held)) res.failures.push_back({"re-collected", t, p.x, p.y});
+        if (held >= 0 && held_before < 0) {
+            res.recording.events.push_back({t, p.x, p.y, "grasp"});
+            if (home.count(held)) res.failures.push_back({"re-collected", t, p.x, p.y});
+        }
+        if (held < 0 && held_before >= 0) res.recording.events.push_back({t, p.x, p.y, "release"});
         if (held < 0 && held_before >= 0) {
             if (dist(world.object(static_cast<std::size_t>(held_before)), arena.hive.center) < arena.home_radius) {
                 if (home.insert(held_before).second) {
@@ -123,6 +154,8 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         if (home.size() == world.object_count()) break; // mission complete
     }
     res.delivered = static_cast<int>(home.size()) - static_cast<int>(at_home_before);
+    for (const auto& f : res.failures) res.recording.events.push_back({f.t, f.x, f.y, f.kind});
+    if (opt.record_every_s <= 0) res.recording = Recording{};
     res.sim_s = t;
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (trace.is_open()) {

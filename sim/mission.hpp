@@ -7,6 +7,7 @@
 
 #include "core/params.hpp"
 #include "sim/arena.hpp"
+#include "sim/recording.hpp"
 #include "sim/robot.hpp"
 
 namespace forager::sim {
@@ -23,6 +24,7 @@ struct MissionOptions {
     // leaving the area is staying out.
     double escape_grace_s = 2.0;
     std::string trace_csv;         // one row per control tick, if set
+    double record_every_s = 0;     // > 0: keep a Recording sampled this often (pictures, replay)
 };
 
 struct Failure {
@@ -44,6 +46,7 @@ struct MissionResult {
     std::vector<Failure> failures;
     double sim_s = 0;
     double wall_s = 0;
+    Recording recording; // when MissionOptions::record_every_s > 0
     bool has(const std::string& kind) const;
 };
 

@@ -35,3 +35,7 @@ add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<
 
 # forager-ev3: its hardware layer on the host, the ARM program under qemu.
 add_subdirectory(ev3)
+
+# The replay page in headless Chromium (Debian chromium).
+add_test(NAME replay.page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page_test.sh $<TARGET_FILE:forager>)
+set_tests_properties(replay.page PROPERTIES LABELS chromium TIMEOUT 600)

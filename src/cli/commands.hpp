@@ -23,6 +23,7 @@ Run add_summary(CLI::App& app);
 Run add_check(CLI::App& app);
 Run add_sim(CLI::App& app);
 Run add_sweep(CLI::App& app);
+Run add_replay(CLI::App& app);
 Run add_report(CLI::App& app);
 
 } // namespace forager::cli

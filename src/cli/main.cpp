@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
         forager::cli::add_check(app),
         forager::cli::add_sim(app),
         forager::cli::add_sweep(app),
+        forager::cli::add_replay(app),
         forager::cli::add_report(app),
     };
     try {

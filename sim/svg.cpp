@@ -1,0 +1,107 @@
+#include "sim/svg.hpp"
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace forager::sim {
+namespace {
+constexpr double kScale = 40;  // pixels per decimetre
+constexpr double kMargin = 40; // around the line
+
+struct Canvas {
+    double w, h, ox, oy;
+    double px(double x) const { return ox + x * kScale; }
+    double py(double y) const { return oy - y * kScale; }
+};
+
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f", v);
+    return b;
+}
+} // namespace
+
+const char* state_colour(const std::string& top) {
+    static const std::map<std::string, const char*> colours = {
+        {"Search", "#1f77b4"}, {"Grasp", "#ff7f0e"},  {"Return", "#2ca02c"},    {"Release", "#d62728"},
+        {"ExitHome", "#9467bd"}, {"Night", "#8c564b"}, {"BatteryLow", "#e377c2"}};
+    const auto it = colours.find(top);
+    return it == colours.end() ? "#7f7f7f" : it->second;
+}
+
+std::string mission_svg(const Recording& rec) {
+    const Arena& a = rec.arena;
+    const Canvas c{a.width * kScale + 2 * kMargin, a.height * kScale + 2 * kMargin + 40, kMargin + a.width / 2 * kScale,
+                   kMargin + a.height / 2 * kScale};
+    std::ostringstream o;
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.w) << "\" height=\"" << num(c.h) << "\" viewBox=\"0 0 "
+      << num(c.w) << ' ' << num(c.h) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    const int grey = static_cast<int>(a.outside_light / 100 * 255);
+    o << "<rect width=\"100%\" height=\"100%\" fill=\"rgb(" << grey << ',' << grey << ',' << grey << ")\"/>\n";
+    // The area: white inside the black line (drawn on its centre).
+    o << "<rect x=\"" << num(c.px(-a.width / 2)) << "\" y=\"" << num(c.py(a.height / 2)) << "\" width=\"" << num(a.width * kScale)
+      << "\" height=\"" << num(a.height * kScale) << "\" rx=\"" << num(a.corner_radius * kScale)
+      << "\" fill=\"white\" stroke=\"black\" stroke-width=\"" << num(a.line_width * kScale) << "\"/>\n";
+    const auto box = [&](const Box& b, const char* fill) {
+        o << "<rect x=\"" << num(c.px(b.center.x - b.half_w)) << "\" y=\"" << num(c.py(b.center.y + b.half_h)) << "\" width=\""
+          << num(2 * b.half_w * kScale) << "\" height=\"" << num(2 * b.half_h * kScale) << "\" fill=\"" << fill << "\"/>\n";
+    };
+    o << "<circle cx=\"" << num(c.px(a.hive.center.x)) << "\" cy=\"" << num(c.py(a.hive.center.y)) << "\" r=\""
+      << num(a.home_radius * kScale) << "\" fill=\"#f5deb3\" fill-opacity=\"0.35\" stroke=\"#c8a060\" stroke-dasharray=\"4 4\"/>\n";
+    box(a.hive, "#8b5a2b");
+    for (const Box& b : a.obstacles) box(b, "#555555");
+    for (const Vec& p : a.objects)
+        o << "<circle cx=\"" << num(c.px(p.x)) << "\" cy=\"" << num(c.py(p.y)) << "\" r=\"" << num(a.object_radius * kScale)
+          << "\" fill=\"none\" stroke=\"#999\" stroke-width=\"1.5\"/>\n";
+    // The path, one polyline per stretch in one top-level state.
+    std::size_t i = 0;
+    while (i < rec.frames.size()) {
+        if (!rec.frames[i].has_pose) {
+            ++i;
+            continue;
+        }
+        const std::string top = top_state(rec.states[static_cast<std::size_t>(rec.frames[i].state)]);
+        o << "<polyline fill=\"none\" stroke=\"" << state_colour(top) << "\" stroke-width=\"2\" stroke-opacity=\"0.8\" points=\"";
+        std::size_t j = i;
+        for (; j < rec.frames.size() && top_state(rec.states[static_cast<std::size_t>(rec.frames[j].state)]) == top; ++j)
+            o << num(c.px(rec.frames[j].x)) << ',' << num(c.py(rec.frames[j].y)) << ' ';
+        if (j < rec.frames.size()) o << num(c.px(rec.frames[j].x)) << ',' << num(c.py(rec.frames[j].y));
+        o << "\"/>\n";
+        i = j;
+    }
+    // Objects where they ended.
+    if (!rec.frames.empty() && !rec.objects.empty()) {
+        const std::size_t n = a.objects.size(), base = (rec.frames.size() - 1) * n * 2;
+        for (std::size_t k = 0; k < n && base + 2 * k + 1 < rec.objects.size(); ++k)
+            o << "<circle cx=\"" << num(c.px(rec.objects[base + 2 * k])) << "\" cy=\"" << num(c.py(rec.objects[base + 2 * k + 1]))
+              << "\" r=\"" << num(a.object_radius * kScale) << "\" fill=\"#ff7f0e\" stroke=\"#a04000\"/>\n";
+    }
+    for (const Event& e : rec.events) {
+        const double x = c.px(e.x), y = c.py(e.y);
+        if (e.kind == "grasp") {
+            o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"4\" fill=\"#ff7f0e\" stroke=\"black\"><title>grasp at "
+              << num(e.t) << " s</title></circle>\n";
+        } else if (e.kind == "release") {
+            o << "<rect x=\"" << num(x - 4) << "\" y=\"" << num(y - 4) << "\" width=\"8\" height=\"8\" fill=\"#d62728\" stroke=\"black\"><title>release at "
+              << num(e.t) << " s</title></rect>\n";
+        } else {
+            o << "<g stroke=\"red\" stroke-width=\"3\"><line x1=\"" << num(x - 7) << "\" y1=\"" << num(y - 7) << "\" x2=\"" << num(x + 7)
+              << "\" y2=\"" << num(y + 7) << "\"/><line x1=\"" << num(x - 7) << "\" y1=\"" << num(y + 7) << "\" x2=\"" << num(x + 7)
+              << "\" y2=\"" << num(y - 7) << "\"/></g><text x=\"" << num(x + 9) << "\" y=\"" << num(y - 9) << "\" fill=\"red\">"
+              << e.kind << " " << num(e.t) << " s</text>\n";
+        }
+    }
+    // Legend.
+    double lx = 10;
+    const double ly = c.h - 18;
+    for (const char* s : {"Search", "Grasp", "Return", "Release", "ExitHome", "Night", "BatteryLow"}) {
+        o << "<rect x=\"" << num(lx) << "\" y=\"" << num(ly - 9) << "\" width=\"18\" height=\"4\" fill=\"" << state_colour(s)
+          << "\"/><text x=\"" << num(lx + 22) << "\" y=\"" << num(ly - 4) << "\">" << s << "</text>\n";
+        lx += 100;
+    }
+    o << "<text x=\"10\" y=\"16\">" << rec.title << "</text>\n</svg>\n";
+    return o.str();
+}
+
+} // namespace forager::sim
