@@ -15,6 +15,18 @@
 
 namespace forager::sim {
 
+std::string faults_label(const Faults& f) {
+    std::string s;
+    char b[96];
+    const auto add = [&](const char* text) { s += (s.empty() ? "" : " ") + std::string(text); };
+    if (f.noise_scale != 1) { std::snprintf(b, sizeof b, "noise=%g", f.noise_scale); add(b); }
+    if (f.drop_rate > 0) { std::snprintf(b, sizeof b, "drop=%g", f.drop_rate); add(b); }
+    if (f.touch_stuck_from_s >= 0) { std::snprintf(b, sizeof b, "touch-stuck=%g-%g", f.touch_stuck_from_s, f.touch_stuck_to_s); add(b); }
+    if (f.motor_imbalance != 0) { std::snprintf(b, sizeof b, "imbalance=%g", f.motor_imbalance); add(b); }
+    if (f.battery_start_mv > 0) { std::snprintf(b, sizeof b, "battery=%g", f.battery_start_mv); add(b); }
+    return s;
+}
+
 bool MissionResult::has(const std::string& kind) const {
     for (const auto& f : failures)
         if (f.kind == kind) return true;
@@ -29,7 +41,14 @@ double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt) {
     const auto wall0 = std::chrono::steady_clock::now();
     Controller controller(make_chart(opt.chart), params);
-    World world(arena, robot, params.seed);
+    RobotSpec spec = robot;
+    spec.light_noise *= opt.faults.noise_scale;
+    spec.us_noise_cm *= opt.faults.noise_scale;
+    if (opt.faults.battery_start_mv > 0) spec.battery_start_mv = opt.faults.battery_start_mv;
+    World world(arena, spec, params.seed);
+    Rng fault_rng = Rng::seeded(params.seed, 300); // its own stream: faults off leaves every other draw as it was
+    Readings previous;
+    bool have_previous = false;
     MissionResult res;
     res.chart = opt.chart;
     res.seed = params.seed;
@@ -71,7 +90,15 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     Vec last{arena.robot_start};
     while (t < opt.duration_s) {
         if (t + 1e-9 >= next_control) {
-            const Readings r = world.sense();
+            Readings r = world.sense();
+            if (opt.faults.drop_rate > 0) {
+                const double u = static_cast<double>(fault_rng.next() >> 11) / 9007199254740992.0;
+                if (have_previous && u < opt.faults.drop_rate) r = previous;
+                previous = r;
+                have_previous = true;
+            }
+            if (opt.faults.touch_stuck_from_s >= 0 && t >= opt.faults.touch_stuck_from_s && t <= opt.faults.touch_stuck_to_s)
+                r.touch = true;
             cmd = controller.tick(r, t);
             next_control += opt.control_dt;
             const std::string& path = controller.state_path();
@@ -120,7 +147,10 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
                 if (confined) res.failures.push_back({"stuck", t, p.x, p.y});
             }
         }
-        world.step(opt.physics_dt, cmd);
+        MotorCommand applied = cmd;
+        if (opt.faults.motor_imbalance != 0)
+            applied.right = static_cast<int>(std::lround(cmd.right * (1.0 - opt.faults.motor_imbalance)));
+        world.step(opt.physics_dt, applied);
         t += opt.physics_dt;
         const Pose p = world.pose();
         res.distance_dm += dist({p.x, p.y}, last);

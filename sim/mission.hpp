@@ -12,6 +12,23 @@
 
 namespace forager::sim {
 
+// Faults injected between the world and the controller (issue [4/5]): how a
+// design degrades when its robot is less than perfect.
+struct Faults {
+    double noise_scale = 1;          // multiplies the light and ultrasonic noise
+    double drop_rate = 0;            // chance a control tick sees the previous readings again
+    double touch_stuck_from_s = -1;  // the touch sensor reads pressed from ...
+    double touch_stuck_to_s = -1;    // ... to (seconds; off when from < 0)
+    double motor_imbalance = 0;      // the right wheel gets (1 - this) of its power
+    double battery_start_mv = 0;     // > 0: start from this charge instead of the robot's
+    bool any() const {
+        return noise_scale != 1 || drop_rate > 0 || touch_stuck_from_s >= 0 || motor_imbalance != 0 || battery_start_mv > 0;
+    }
+};
+
+// "noise=2 drop=0.1 ..." ("" without faults): names a fault setting in sweeps.
+std::string faults_label(const Faults& f);
+
 struct MissionOptions {
     std::string chart = "fixed";
     double duration_s = 1200;      // 20 minutes: four work cycles and their rests
@@ -24,6 +41,7 @@ struct MissionOptions {
     // leaving the area is staying out.
     double escape_grace_s = 2.0;
     std::string trace_csv;         // one row per control tick, if set
+    Faults faults;
     double record_every_s = 0;     // > 0: keep a Recording sampled this often (pictures, replay)
 };
 

@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/mission.hpp"
 #include "sim/report.hpp"
 #include "sim/scenario.hpp"
 
 namespace forager::sim {
 
-std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario) {
+std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario,
+                                   const std::string& faults) {
     std::set<std::uint64_t> done;
     std::ifstream in(out, std::ios::binary);
     if (!in) return done;
@@ -36,7 +36,7 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
         nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
         if (j.is_discarded() || !j.is_object() || !j.contains("seed") || !j.contains("chart") || !j["seed"].is_number_unsigned())
             throw std::runtime_error(out + ":" + std::to_string(line_no) + ": not a mission record");
-        if (j["chart"] == chart && j.value("scenario", std::string()) == scenario) done.insert(j["seed"].get<std::uint64_t>());
+        if (j["chart"] == chart && j.value("scenario", std::string()) == scenario && j.value("faults", std::string()) == faults) done.insert(j["seed"].get<std::uint64_t>());
         good_end = pos;
     }
     if (good_end < text.size()) { // an interrupted last line: cut it away
@@ -51,7 +51,8 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
                       const std::function<void(const SweepProgress&)>& progress) {
     if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
         throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
-    const auto done = seeds_done(opt.out, opt.chart, opt.scenario);
+    const std::string faults = faults_label(opt.faults);
+    const auto done = seeds_done(opt.out, opt.chart, opt.scenario, faults);
     std::vector<std::uint64_t> todo;
     for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
          s += static_cast<std::uint64_t>(opt.shard_count))
@@ -81,9 +82,11 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
                 MissionOptions mo;
                 mo.chart = opt.chart;
                 mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
+                mo.faults = opt.faults;
                 nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
                 j["scenario"] = opt.scenario;
                 j["duration_s"] = mo.duration_s;
+                j["faults"] = faults;
                 line = j.dump() + "\n";
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mu);

@@ -7,6 +7,8 @@
 #include <set>
 #include <string>
 
+#include "sim/mission.hpp"
+
 namespace forager::sim {
 
 struct SweepOptions {
@@ -16,6 +18,7 @@ struct SweepOptions {
     double duration_s = 0; // 0: the scenario's
     int jobs = 1;
     int shard_index = 1, shard_count = 1; // --shard I/N: seeds first + (I-1), first + (I-1) + N, ...
+    Faults faults;
     std::string out;                      // JSON lines, appended
 };
 
@@ -27,7 +30,8 @@ struct SweepProgress {
 // The seeds already in `out` for this chart and scenario. A last line cut
 // short (an interrupted write) is dropped from the file; any other line that
 // is not a mission record throws std::runtime_error naming file:line.
-std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario);
+std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario,
+                                   const std::string& faults = "");
 
 // Runs the missions not yet in `out`, appending their lines in seed order.
 // Stops taking new seeds once `stop` is set (SIGINT); the file stays valid.

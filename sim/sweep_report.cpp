@@ -64,9 +64,11 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
             try {
                 const std::string chart = j["chart"].get<std::string>();
                 const std::string scenario = j.value("scenario", std::string());
-                auto g = std::find_if(groups.begin(), groups.end(),
-                                      [&](const SweepGroup& x) { return x.chart == chart && x.scenario == scenario; });
-                if (g == groups.end()) g = groups.insert(groups.end(), SweepGroup{chart, scenario, 0, 0, 0, 0, {}, {}});
+                const std::string faults = j.value("faults", std::string());
+                auto g = std::find_if(groups.begin(), groups.end(), [&](const SweepGroup& x) {
+                    return x.chart == chart && x.scenario == scenario && x.faults == faults;
+                });
+                if (g == groups.end()) g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, 0, 0, 0, 0, {}, {}});
                 ++g->missions;
                 const int delivered = j["delivered"].get<int>(), objects = j["objects"].get<int>();
                 g->delivered += delivered;
@@ -89,7 +91,9 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
 }
 
 namespace {
-std::string name_of(const SweepGroup& g) { return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario); }
+std::string name_of(const SweepGroup& g) {
+    return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.faults.empty() ? "" : " [" + g.faults + "]");
+}
 } // namespace
 
 std::string format_sweeps(const std::vector<SweepGroup>& groups) {

@@ -8,7 +8,7 @@
 namespace forager::sim {
 
 struct SweepGroup {
-    std::string chart, scenario;
+    std::string chart, scenario, faults;
     int missions = 0;
     int complete = 0; // every object delivered, no escape, stuck or battery stop
     long delivered = 0, objects = 0;

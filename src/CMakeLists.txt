@@ -23,5 +23,6 @@ add_executable(forager
   cli/cmd_chart.cpp
   cli/cmd_check.cpp
   cli/cmd_sim.cpp
-  cli/cmd_sweep.cpp)
+  cli/cmd_sweep.cpp
+  cli/fault_options.cpp)
 target_link_libraries(forager PRIVATE forager_sim forager_verify forager_charts forager_core CLI11::CLI11 forager_warnings)

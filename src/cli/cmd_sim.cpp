@@ -42,6 +42,7 @@ Run add_sim(CLI::App& app) {
                          ->capture_default_str();
     cmd->add_option("--trace", o->mission.trace_csv, "write one CSV row per control tick to FILE");
     cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
+    add_fault_options(*cmd, o->mission.faults);
     cmd->add_option("--svg", o->svg, "draw the arena and the robot's path, coloured by state, to FILE");
     cmd->add_option("--html", o->html, "write a self-contained replay page to FILE (open it in a browser)");
     return [cmd, o, seed, duration]() -> int {

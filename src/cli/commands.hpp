@@ -18,6 +18,12 @@ CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
 // Reads a JSON trace written by `forager check --trace-dir` (throws, naming the file).
 verify::Trace read_trace(const std::string& path, const ChartGraph& g);
 
+} // namespace forager::cli
+namespace forager::sim { struct Faults; }
+namespace forager::cli {
+// Fault injection options shared by sim and sweep: --noise, --drop, --touch-stuck, --imbalance, --battery.
+void add_fault_options(CLI::App& app, sim::Faults& faults);
+
 Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);
 Run add_check(CLI::App& app);

@@ -96,4 +96,11 @@ grep -q "paper, Table 2 | 1 | - | 9 of 9 | 225 s" "$tmp/r.md" || fail "report --
 printf '{"seed": 1}\n' >>"$tmp/sh.jsonl"
 usage report "$tmp/sh.jsonl"
 grep -q "sh.jsonl:3: no 'chart'" "$tmp/err" || fail "report bad line: $(cat "$tmp/err")"
+# faults: refused when malformed; a faulty sweep is its own group in the report.
+usage sim --drop nan
+usage sim --touch-stuck 9-3
+usage sweep --seeds 1-2 --imbalance 5 --out "$tmp/x.jsonl"
+"$forager" sweep --seeds 1-2 --duration 30 --drop 0.5 --touch-stuck 1-20 --out "$tmp/s.jsonl" 2>/dev/null || fail "faulty sweep"
+"$forager" report "$tmp/s.jsonl" >"$tmp/r.txt" || fail "report with faults"
+grep -q '^fixed \[drop=0.5 touch-stuck=1-20\]: 2 missions' "$tmp/r.txt" || fail "faults not grouped: $(cat "$tmp/r.txt")"
 echo "cli usage: ok"
