@@ -12,7 +12,10 @@ gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ev
 set(FORAGER_EV3_CAPTURED ${CMAKE_CURRENT_SOURCE_DIR}/captured
     CACHE PATH "ev3dev sysfs nodes captured from real bricks")
 # Exit 77: the cross compiler is absent, so there is no ARM program to test.
-foreach(test run signals unplug missing usage package perf)
+# Sim in the loop: the simulator serving the fake tree to the ARM program.
+add_executable(forager_sim_in_loop sim_in_loop.cpp)
+target_link_libraries(forager_sim_in_loop PRIVATE forager_sim forager_warnings)
+foreach(test run signals unplug missing usage package perf sim_in_loop)
   add_test(NAME ev3.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh ${FORAGER_EV3_DIR} ${FORAGER_EV3_CAPTURED} ${PROJECT_BINARY_DIR})
   set_tests_properties(ev3.${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS ev3)
