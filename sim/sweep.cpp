@@ -16,7 +16,7 @@
 namespace forager::sim {
 
 std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario,
-                                   const std::string& faults) {
+                                   const std::string& faults, const std::string& strategy) {
     std::set<std::uint64_t> done;
     std::ifstream in(out, std::ios::binary);
     if (!in) return done;
@@ -36,7 +36,8 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
         nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
         if (j.is_discarded() || !j.is_object() || !j.contains("seed") || !j.contains("chart") || !j["seed"].is_number_unsigned())
             throw std::runtime_error(out + ":" + std::to_string(line_no) + ": not a mission record");
-        if (j["chart"] == chart && j.value("scenario", std::string()) == scenario && j.value("faults", std::string()) == faults) done.insert(j["seed"].get<std::uint64_t>());
+        if (j["chart"] == chart && j.value("scenario", std::string()) == scenario && j.value("faults", std::string()) == faults &&
+            j.value("strategy", std::string()) == strategy) done.insert(j["seed"].get<std::uint64_t>());
         good_end = pos;
     }
     if (good_end < text.size()) { // an interrupted last line: cut it away
@@ -47,12 +48,17 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
     return done;
 }
 
+std::string strategy_label(const std::optional<WanderMode>& wander) {
+    return wander && *wander == WanderMode::RandomMoves ? "wander=random-moves" : "";
+}
+
 std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
                       const std::function<void(const SweepProgress&)>& progress) {
     if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
         throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
     const std::string faults = faults_label(opt.faults);
-    const auto done = seeds_done(opt.out, opt.chart, opt.scenario, faults);
+    const std::string strategy = strategy_label(opt.wander);
+    const auto done = seeds_done(opt.out, opt.chart, opt.scenario, faults, strategy);
     std::vector<std::uint64_t> todo;
     for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
          s += static_cast<std::uint64_t>(opt.shard_count))
@@ -78,7 +84,8 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
             std::string line;
             try {
                 const std::uint64_t seed = todo[i];
-                const Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
+                Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
+                if (opt.wander) sc.params.wander = *opt.wander;
                 MissionOptions mo;
                 mo.chart = opt.chart;
                 mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
@@ -87,6 +94,7 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
                 j["scenario"] = opt.scenario;
                 j["duration_s"] = mo.duration_s;
                 j["faults"] = faults;
+                j["strategy"] = strategy;
                 line = j.dump() + "\n";
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mu);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -19,6 +20,7 @@ struct SweepOptions {
     int jobs = 1;
     int shard_index = 1, shard_count = 1; // --shard I/N: seeds first + (I-1), first + (I-1) + N, ...
     Faults faults;
+    std::optional<WanderMode> wander; // overrides the scenario's (issue [4/5] strategies)
     std::string out;                      // JSON lines, appended
 };
 
@@ -31,7 +33,10 @@ struct SweepProgress {
 // short (an interrupted write) is dropped from the file; any other line that
 // is not a mission record throws std::runtime_error naming file:line.
 std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario,
-                                   const std::string& faults = "");
+                                   const std::string& faults = "", const std::string& strategy = "");
+
+// "wander=random-moves" ("" for the paper's final strategies).
+std::string strategy_label(const std::optional<WanderMode>& wander);
 
 // Runs the missions not yet in `out`, appending their lines in seed order.
 // Stops taking new seeds once `stop` is set (SIGINT); the file stays valid.

@@ -65,10 +65,12 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
                 const std::string chart = j["chart"].get<std::string>();
                 const std::string scenario = j.value("scenario", std::string());
                 const std::string faults = j.value("faults", std::string());
+                const std::string strategy = j.value("strategy", std::string());
                 auto g = std::find_if(groups.begin(), groups.end(), [&](const SweepGroup& x) {
-                    return x.chart == chart && x.scenario == scenario && x.faults == faults;
+                    return x.chart == chart && x.scenario == scenario && x.faults == faults && x.strategy == strategy;
                 });
-                if (g == groups.end()) g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, 0, 0, 0, 0, {}, {}});
+                if (g == groups.end())
+                    g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}});
                 ++g->missions;
                 const int delivered = j["delivered"].get<int>(), objects = j["objects"].get<int>();
                 g->delivered += delivered;
@@ -92,7 +94,8 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
 
 namespace {
 std::string name_of(const SweepGroup& g) {
-    return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.faults.empty() ? "" : " [" + g.faults + "]");
+    return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.strategy.empty() ? "" : " {" + g.strategy + "}") +
+           (g.faults.empty() ? "" : " [" + g.faults + "]");
 }
 } // namespace
 

@@ -8,7 +8,7 @@
 namespace forager::sim {
 
 struct SweepGroup {
-    std::string chart, scenario, faults;
+    std::string chart, scenario, faults, strategy;
     int missions = 0;
     int complete = 0; // every object delivered, no escape, stuck or battery stop
     long delivered = 0, objects = 0;

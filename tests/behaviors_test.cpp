@@ -128,3 +128,23 @@ TEST(AdvancedBehaviors, WheelsTurnExactlyInTheDrivingPhases) {
         EXPECT_EQ(c.left != 0 || c.right != 0, wheels_turn(ph)) << phase_name(ph);
     }
 }
+
+TEST(Wandering, RandomMovesDrawForwardLeftOrRightAtOnePower) {
+    // The paper's first wandering strategy (section 4): forward, left or right.
+    Params p;
+    p.wander = WanderMode::RandomMoves;
+    general::Wandering w;
+    w.rng = Rng::seeded(7, 1);
+    const int power = (p.wander_min_power + p.wander_max_power) / 2;
+    int forward = 0, left = 0, right = 0;
+    for (int i = 0; i < 300; ++i) {
+        const MotorCommand c = w.act(i * p.wander_period_s, p);
+        if (c == MotorCommand{power, power, 0}) ++forward;
+        else if (c == MotorCommand{-power, power, 0}) ++left;
+        else if (c == MotorCommand{power, -power, 0}) ++right;
+        else FAIL() << c.left << "," << c.right;
+    }
+    EXPECT_GT(forward, 70);
+    EXPECT_GT(left, 70);
+    EXPECT_GT(right, 70);
+}

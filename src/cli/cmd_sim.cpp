@@ -19,7 +19,7 @@ Run add_sim(CLI::App& app) {
         sim::MissionOptions mission;
         std::uint64_t seed = 1;
         std::string json;
-        std::string scenario, svg, html;
+        std::string scenario, svg, html, wander;
     };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->mission.chart);
@@ -43,14 +43,17 @@ Run add_sim(CLI::App& app) {
     cmd->add_option("--trace", o->mission.trace_csv, "write one CSV row per control tick to FILE");
     cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
     add_fault_options(*cmd, o->mission.faults);
+    cmd->add_option("--wander", o->wander, "strategy: motor-power (the paper's final, default) or random (forward/left/right moves, its first)")
+        ->check(CLI::IsMember({"motor-power", "random"}));
     cmd->add_option("--svg", o->svg, "draw the arena and the robot's path, coloured by state, to FILE");
     cmd->add_option("--html", o->html, "write a self-contained replay page to FILE (open it in a browser)");
     return [cmd, o, seed, duration]() -> int {
         if (!cmd->parsed()) return -1;
         const std::uint64_t* seed_override = seed->count() > 0 ? &o->seed : nullptr;
-        const sim::Scenario sc = o->scenario.empty() ? sim::default_scenario(o->seed)
+        sim::Scenario sc = o->scenario.empty() ? sim::default_scenario(o->seed)
                                                      : sim::load_scenario(o->scenario, seed_override);
         if (duration->count() == 0) o->mission.duration_s = sc.duration_s;
+        if (o->wander == "random") sc.params.wander = WanderMode::RandomMoves;
         if (!o->svg.empty() || !o->html.empty()) o->mission.record_every_s = 0.1;
         sim::MissionResult r = sim::run_mission(sc.arena, sc.params, sc.robot, o->mission);
         r.recording.title = "forager sim --chart " + o->mission.chart + " --seed " + std::to_string(sc.params.seed) +

@@ -44,6 +44,10 @@ Run add_sweep(CLI::App& app) {
     cmd->add_option("--jobs", o->sweep.jobs, "parallel missions (default: the machine's cores)")->check(CLI::Range(1, 1024));
     cmd->add_option("--shard", o->shard, "I/N: run every N-th seed, starting at the I-th (cluster job arrays)")->capture_default_str();
     add_fault_options(*cmd, o->sweep.faults);
+    cmd->add_option_function<std::string>(
+           "--wander", [o](const std::string& v) { o->sweep.wander = v == "random" ? WanderMode::RandomMoves : WanderMode::MotorPower; },
+           "strategy: motor-power (the paper's final, default) or random (forward/left/right moves, its first)")
+        ->check(CLI::IsMember({"motor-power", "random"}));
     cmd->add_option("--out", o->sweep.out, "JSON-lines file; seeds already in it are skipped")->required();
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;

@@ -5,6 +5,10 @@
 
 namespace forager {
 
+// How Wandering moves (paper, section 4, "Wandering Strategy"): first random
+// forward, left and right moves; finally random power on each motor.
+enum class WanderMode : std::uint8_t { MotorPower, RandomMoves };
+
 struct Params {
     // Sensor predicates (paper, section 2).
     double object_light_above = 50.0; // gripper light > 50: object found
@@ -32,6 +36,7 @@ struct Params {
     int wander_min_power = 20;    // wandering draws each wheel's power from
     int wander_max_power = 50;    //   [min, max] ...
     double wander_period_s = 1.0; //   ... and draws again after this long
+    WanderMode wander = WanderMode::MotorPower; // the paper's final strategy
     bool exit_turn_random = false; // leaving home: turn right, toward the area (false), or to a random side (true)
 
     std::uint64_t seed = 1; // wandering and turn-direction randomness

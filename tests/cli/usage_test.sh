@@ -103,4 +103,8 @@ usage sweep --seeds 1-2 --imbalance 5 --out "$tmp/x.jsonl"
 "$forager" sweep --seeds 1-2 --duration 30 --drop 0.5 --touch-stuck 1-20 --out "$tmp/s.jsonl" 2>/dev/null || fail "faulty sweep"
 "$forager" report "$tmp/s.jsonl" >"$tmp/r.txt" || fail "report with faults"
 grep -q '^fixed \[drop=0.5 touch-stuck=1-20\]: 2 missions' "$tmp/r.txt" || fail "faults not grouped: $(cat "$tmp/r.txt")"
+# strategies: --wander random is its own group.
+usage sim --wander zigzag
+"$forager" sweep --seeds 1-2 --duration 30 --wander random --out "$tmp/w.jsonl" 2>/dev/null || fail "sweep --wander"
+"$forager" report "$tmp/w.jsonl" | grep -q '^fixed {wander=random-moves}: 2 missions' || fail "strategy not grouped"
 echo "cli usage: ok"

@@ -9,8 +9,16 @@ namespace forager::general {
 
 MotorCommand Wandering::act(double now_s, const Params& p) {
     if (!drawn || now_s >= next_draw_s) {
-        left = rng.uniform(p.wander_min_power, p.wander_max_power);
-        right = rng.uniform(p.wander_min_power, p.wander_max_power);
+        if (p.wander == WanderMode::RandomMoves) {
+            // The paper's first strategy: forward, left or right, drawn at random.
+            const int power = (p.wander_min_power + p.wander_max_power) / 2;
+            const int move = rng.uniform(0, 2);
+            left = move == 1 ? -power : power;
+            right = move == 2 ? -power : power;
+        } else {
+            left = rng.uniform(p.wander_min_power, p.wander_max_power);
+            right = rng.uniform(p.wander_min_power, p.wander_max_power);
+        }
         next_draw_s = now_s + p.wander_period_s;
         drawn = true;
     }
