@@ -150,4 +150,85 @@ std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups) {
     return o.str();
 }
 
+namespace {
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+}
+} // namespace
+
+std::string format_sweeps_svg(const std::vector<SweepGroup>& groups) {
+    // Left: per-object time, one box per group and the paper's; right: failure bars.
+    std::vector<std::pair<std::string, std::vector<double>>> boxes;
+    for (const auto& g : groups) boxes.push_back({name_of(g), g.collection_s});
+    boxes.push_back({"paper, Table 2", std::vector<double>(std::begin(kPaperTable2), std::end(kPaperTable2))});
+    double top = 60;
+    for (const auto& [name, v] : boxes) top = std::max(top, quantile(v, 0.9));
+    top = std::ceil(top / 100) * 100;
+    const double row = 46, left = 220, plot_w = 360, bars_x = left + plot_w + 60, bars_w = 200;
+    const double height = 60 + row * static_cast<double>(boxes.size()) + 40;
+    const auto x_of = [&](double s) { return left + plot_w * std::min(s, top) / top; };
+    std::ostringstream o;
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\">\n"
+                  "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
+                  "<text x=\"%.0f\" y=\"20\">time per object (s): box p25-p75, line median, whiskers p10-p90, dot mean</text>\n"
+                  "<text x=\"%.0f\" y=\"20\">missions with each failure</text>\n",
+                  bars_x + bars_w + 40, height, left, bars_x);
+    o << b;
+    for (int k = 0; k <= 4; ++k) {
+        const double s = top * k / 4, x = x_of(s);
+        std::snprintf(b, sizeof b,
+                      "<line x1=\"%.1f\" y1=\"36\" x2=\"%.1f\" y2=\"%.0f\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%.0f</text>\n",
+                      x, x, height - 30, x, height - 14, s);
+        o << b;
+    }
+    const char* kinds[] = {"escaped", "stuck", "re-collected", "battery-stop"};
+    const char* kind_colours[] = {"#d62728", "#9467bd", "#ff7f0e", "#8c564b"};
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const auto& [name, v] = boxes[i];
+        const double y = 50 + row * static_cast<double>(i);
+        std::snprintf(b, sizeof b, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%s (n=%zu)</text>\n", left - 8, y + 14,
+                      name.c_str(), v.size());
+        o << b;
+        if (!v.empty()) {
+            const double p10 = quantile(v, 0.1), p25 = quantile(v, 0.25), p50 = quantile(v, 0.5), p75 = quantile(v, 0.75),
+                         p90 = quantile(v, 0.9), mean = stats_of(v).mean;
+            const char* colour = i + 1 == boxes.size() ? "#999999" : "#1f77b4";
+            std::snprintf(b, sizeof b,
+                          "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>"
+                          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"20\" fill=\"%s\" fill-opacity=\"0.35\" stroke=\"%s\"/>"
+                          "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-width=\"2\"/>"
+                          "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"black\"/>\n",
+                          x_of(p10), y + 10, x_of(p90), y + 10, colour, x_of(p25), y, std::max(1.0, x_of(p75) - x_of(p25)), colour,
+                          colour, x_of(p50), y, x_of(p50), y + 20, x_of(mean), y + 10);
+            o << b;
+        }
+        if (i + 1 == boxes.size()) continue; // the paper reports no failures
+        const auto& g = groups[i];
+        for (int k = 0; k < 4; ++k) {
+            const auto it = g.missions_with.find(kinds[k]);
+            const double share = it == g.missions_with.end() ? 0 : static_cast<double>(it->second) / std::max(1, g.missions);
+            std::snprintf(b, sizeof b,
+                          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"9\" fill=\"%s\"><title>%s %.0f%%</title></rect>\n",
+                          bars_x, y + static_cast<double>(k) * 10 - 2, bars_w * share, kind_colours[k], kinds[k], 100 * share);
+            o << b;
+        }
+    }
+    double lx = bars_x;
+    for (int k = 0; k < 4; ++k) {
+        std::snprintf(b, sizeof b, "<rect x=\"%.0f\" y=\"%.0f\" width=\"10\" height=\"10\" fill=\"%s\"/><text x=\"%.0f\" y=\"%.0f\">%s</text>\n",
+                      lx, height - 24, kind_colours[k], lx + 13, height - 15, kinds[k]);
+        o << b;
+        lx += 20 + 7.0 * static_cast<double>(std::string(kinds[k]).size());
+    }
+    o << "</svg>\n";
+    return o.str();
+}
+
 } // namespace forager::sim

@@ -30,5 +30,8 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files);
 
 std::string format_sweeps(const std::vector<SweepGroup>& groups);
 std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups);
+// Per group: a box plot of per-object times (whiskers at p10/p90) beside the
+// paper's nine, and bars of the share of missions with each failure.
+std::string format_sweeps_svg(const std::vector<SweepGroup>& groups);
 
 } // namespace forager::sim

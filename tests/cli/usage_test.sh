@@ -93,6 +93,8 @@ grep -q "^forager sweep: 2 missions" "$tmp/sw.err" || fail "resume after SIGINT 
 "$forager" report "$tmp/s.jsonl" "$tmp/sh.jsonl" --md "$tmp/r.md" >"$tmp/r.txt" || fail "report"
 grep -q "^fixed: 6 missions" "$tmp/r.txt" && grep -q "^paper: 2 missions" "$tmp/r.txt" || fail "report: $(cat "$tmp/r.txt")"
 grep -q "paper, Table 2 | 1 | - | 9 of 9 | 225 s" "$tmp/r.md" || fail "report --md"
+"$forager" report "$tmp/s.jsonl" "$tmp/sh.jsonl" --svg "$tmp/r.svg" >/dev/null || fail "report --svg"
+[ "$(grep -c '<rect' "$tmp/r.svg")" -ge 8 ] && grep -q 'paper, Table 2 (n=9)' "$tmp/r.svg" || fail "report --svg draws no boxes"
 printf '{"seed": 1}\n' >>"$tmp/sh.jsonl"
 usage report "$tmp/sh.jsonl"
 grep -q "sh.jsonl:3: no 'chart'" "$tmp/err" || fail "report bad line: $(cat "$tmp/err")"
