@@ -20,7 +20,7 @@ bool inside(const Arena& a, Vec p, double margin) { return line_distance(a, p) <
 
 namespace {
 double uniform(Rng& r, double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(r.next() >> 11) / static_cast<double>(1ULL << 53);
+    return lo + (hi - lo) * r.unit();
 }
 double gap(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
 } // namespace

@@ -84,16 +84,15 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     double next_control = 0;
     double outside_since = -1; // when the robot was last seen leaving the area
     double next_record = 0;
-    res.recording.arena = arena;
-    res.recording.title = "forager sim --chart " + opt.chart + " --seed " + std::to_string(params.seed);
+    if (opt.record_every_s > 0) res.recording.arena = arena;
     double t = 0;
     Vec last{arena.robot_start};
     while (t < opt.duration_s) {
         if (t + 1e-9 >= next_control) {
             Readings r = world.sense();
             if (opt.faults.drop_rate > 0) {
-                const double u = static_cast<double>(fault_rng.next() >> 11) / 9007199254740992.0;
-                if (have_previous && u < opt.faults.drop_rate) r = previous;
+                const bool dropped = fault_rng.unit() < opt.faults.drop_rate; // one draw every tick
+                if (have_previous && dropped) r = previous;
                 previous = r;
                 have_previous = true;
             }

@@ -15,6 +15,17 @@
 
 namespace forager::sim {
 
+namespace {
+// Linear interpolation between order statistics of a sorted sample.
+double quantile_sorted(const std::vector<double>& v, double q) {
+    if (v.empty()) return 0;
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+}
+} // namespace
+
 Stats stats_of(std::vector<double> v) {
     Stats s;
     s.n = v.size();
@@ -22,14 +33,8 @@ Stats stats_of(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const double n = static_cast<double>(v.size());
     s.mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
-    const auto at = [&](double q) { // linear interpolation between order statistics
-        const double pos = q * (n - 1);
-        const auto lo = static_cast<std::size_t>(std::floor(pos));
-        const std::size_t hi = std::min(lo + 1, v.size() - 1);
-        return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
-    };
-    s.median = at(0.5);
-    s.p90 = at(0.9);
+    s.median = quantile_sorted(v, 0.5);
+    s.p90 = quantile_sorted(v, 0.9);
     if (v.size() > 1) {
         double ss = 0;
         for (double x : v) ss += (x - s.mean) * (x - s.mean);
@@ -152,12 +157,8 @@ std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups) {
 
 namespace {
 double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+    return quantile_sorted(v, q);
 }
 } // namespace
 

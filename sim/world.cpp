@@ -46,7 +46,7 @@ struct SonarRay : b2RayCastCallback {
 double gaussian(Rng& r, double sd) {
     if (sd <= 0) return 0;
     const double u1 = (static_cast<double>(r.next() >> 11) + 1.0) / 9007199254740993.0;
-    const double u2 = static_cast<double>(r.next() >> 11) / 9007199254740992.0;
+    const double u2 = r.unit();
     return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
@@ -94,8 +94,6 @@ World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
     for (double sign : {1.0, -1.0}) add_box(robot_, spec.bumper_depth / 2, side, {bx, sign * by}, kBumper, false, 0);
     bumper_contacts_.world = this;
     world_->SetContactListener(&bumper_contacts_);
-    for (b2Fixture* f = robot_->GetFixtureList(); f; f = f->GetNext())
-        if (kind_of(f) == kBumper) bumpers_.push_back(f);
 }
 
 void World::BumperForce::PostSolve(b2Contact* contact, const b2ContactImpulse* imp) {

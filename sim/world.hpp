@@ -63,7 +63,6 @@ private:
     b2Body* ground_ = nullptr;
     b2Body* robot_ = nullptr;
     std::vector<b2Body*> objects_;
-    std::vector<b2Fixture*> bumpers_;
     b2Joint* grip_ = nullptr;
     BumperForce bumper_contacts_;
     double bumper_force_n_ = 0; // over the last step

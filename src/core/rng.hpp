@@ -26,6 +26,8 @@ struct Rng {
         return lo + static_cast<int>(next() % span);
     }
     bool coin() { return (next() >> 63) != 0; }
+    // Uniform in [0, 1): the top 53 bits, exactly scaled.
+    double unit() { return static_cast<double>(next() >> 11) / 9007199254740992.0; }
 };
 
 } // namespace forager
