@@ -40,8 +40,10 @@ struct ExitHome_ : Machine<ExitHome_<Extra...>> {
     > {};
 };
 
-// Scan for Hive: straight to the black line (`LineSeen`), then edge following;
-// `Avoid` when `Bumped` on the way. The Return at the top level carries an object.
+// Scan for Hive as the paper has it: straight to the black line (`LineSeen`),
+// then edge following; `Avoid` when `Bumped` on the way. The Return at the top
+// level carries an object. `fixed` turns before following (AlignedReturn_,
+// fixed_parts.hpp), so this table is the paper's alone now.
 template <class Avoid, class LineSeen, class Bumped>
 struct Return_ : Machine<Return_<Avoid, LineSeen, Bumped>> {
     static constexpr const char* name = "Return";
