@@ -40,6 +40,7 @@ struct Arena {
     std::vector<Box> obstacles;
     std::vector<Vec> objects;    // stuff objects (cylinders)
     double object_radius = 0.25; // 5 cm across
+    double object_mass_kg = 0.05 * 3.141592653589793 * 0.25 * 0.25; // 10 g (0.05 kg/dm^2): slides away from the bumper
     Vec robot_start{6.0, -3.5};  // in the home area, facing into the search area
     double robot_heading = 2.6179938779914944; // 150 degrees
 };

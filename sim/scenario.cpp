@@ -192,6 +192,7 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
         r.number("obstacle_size_cm", size, 1, 1000);
         obstacle_half = size * kCm / 2;
         r.number("object_diameter_cm", a.object_radius, 1, 100, kCm / 2);
+        r.number("object_mass_g", a.object_mass_kg, 1, 10000, 0.001);
         r.no_others();
         if (a.corner_radius > std::min(a.width, a.height) / 2) r.fail_here("arena: corner_radius_cm is more than half the area's side");
     }
