@@ -40,7 +40,7 @@ double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt) {
     const auto wall0 = std::chrono::steady_clock::now();
-    Controller controller(make_chart(opt.chart), params);
+    Controller controller(make_chart(opt.chart, params.exit_home), params);
     RobotSpec spec = robot;
     spec.light_noise *= opt.faults.noise_scale;
     spec.us_noise_cm *= opt.faults.noise_scale;

@@ -133,6 +133,7 @@ void read_controller(TableReader& r, Params& p) {
     r.integer("wander_min_power", p.wander_min_power, -100, 100);
     r.integer("wander_max_power", p.wander_max_power, -100, 100);
     r.number("wander_period_s", p.wander_period_s, 0.001, kBig);
+    r.number("exit_follow_s", p.exit_follow_s, 0, kBig);
     if (const toml::node* n = r.take("exit_turn_random")) {
         if (!n->is_boolean()) r.fail(n->source(), "controller.exit_turn_random: expected a boolean, found " + TableReader::type_name(*n));
         p.exit_turn_random = n->as_boolean()->get();

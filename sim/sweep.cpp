@@ -48,8 +48,10 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
     return done;
 }
 
-std::string strategy_label(const std::optional<WanderMode>& wander) {
-    return wander && *wander == WanderMode::RandomMoves ? "wander=random-moves" : "";
+std::string strategy_label(const std::optional<WanderMode>& wander, const std::optional<ExitMode>& exit_home) {
+    std::string s = wander && *wander == WanderMode::RandomMoves ? "wander=random-moves" : "";
+    if (exit_home && *exit_home == ExitMode::EdgeFollow) s += (s.empty() ? "" : " ") + std::string("exit-home=edge-follow");
+    return s;
 }
 
 std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
@@ -57,7 +59,7 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
     if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
         throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
     const std::string faults = faults_label(opt.faults);
-    const std::string strategy = strategy_label(opt.wander);
+    const std::string strategy = strategy_label(opt.wander, opt.exit_home);
     const auto done = seeds_done(opt.out, opt.chart, opt.scenario, faults, strategy);
     std::vector<std::uint64_t> todo;
     for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
@@ -86,6 +88,7 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
                 const std::uint64_t seed = todo[i];
                 Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
                 if (opt.wander) sc.params.wander = *opt.wander;
+                if (opt.exit_home) sc.params.exit_home = *opt.exit_home;
                 MissionOptions mo;
                 mo.chart = opt.chart;
                 mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;

@@ -15,6 +15,7 @@ struct Turn : Leaf<Phase::Turn> { static constexpr const char* name = "Turn"; };
 struct Straight : Leaf<Phase::Straight> { static constexpr const char* name = "Straight"; };
 struct EdgeFollow : Leaf<Phase::EdgeFollow> { static constexpr const char* name = "EdgeFollow"; };
 struct Align : Leaf<Phase::Align> { static constexpr const char* name = "Align"; };
+struct FollowOut : Leaf<Phase::FollowOut> { static constexpr const char* name = "FollowOut"; };
 struct Rest : Leaf<Phase::Rest> { static constexpr const char* name = "Rest"; };
 struct Stopped : Leaf<Phase::Stopped> { static constexpr const char* name = "Stopped"; };
 struct Grasp : Leaf<Phase::Grasp> {
@@ -37,6 +38,27 @@ struct ExitHome_ : Machine<ExitHome_<Extra...>> {
     struct transition_table : boost::mpl::vector<
         //  source    target  guard
         Go< Backoff,  Turn,   all<backoff_done, Extra...> >
+    > {};
+};
+
+// The paper's first way out of home (section 4, "Exit Home Strategy"): "an
+// Edge Following behavior for a certain amount of time before returning to
+// search". Back off and turn, which leaves the line the robot came home along
+// on its left; follow it away from home for exit_follow_s; then turn in,
+// away from the line (wandering off on the line, the first edge backs the
+// robot off over it). The chart leaves on `turn_done` as from ExitHome_: in
+// the first Turn the submachine's own row goes first (UML, Boost.MSM).
+struct TurnIn : Leaf<Phase::Turn> { static constexpr const char* name = "TurnIn"; };
+template <class... Extra>
+struct ExitAlongLine_ : Machine<ExitAlongLine_<Extra...>> {
+    static constexpr const char* name = "ExitHome";
+    static constexpr Mission mission = Mission::ExitHome;
+    using initial_state = Backoff;
+    struct transition_table : boost::mpl::vector<
+        //  source     target     guard
+        Go< Backoff,   Turn,      all<backoff_done, Extra...> >,
+        Go< Turn,      FollowOut, all<turn_done, Extra...> >,
+        Go< FollowOut, TurnIn,    all<follow_done, Extra...> >
     > {};
 };
 

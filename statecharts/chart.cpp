@@ -17,9 +17,9 @@ const std::vector<std::string>& chart_names() {
     return names;
 }
 
-std::unique_ptr<Chart> make_chart(std::string_view name) {
-    if (name == "paper") return make_paper_chart();
-    if (name == "fixed") return make_fixed_chart();
+std::unique_ptr<Chart> make_chart(std::string_view name, ExitMode exit) {
+    if (name == "paper") return make_paper_chart(exit);
+    if (name == "fixed") return make_fixed_chart(exit);
     std::string known;
     for (const auto& n : chart_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown chart '" + std::string(name) + "' (known: " + known + ")");

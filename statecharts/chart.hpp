@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/params.hpp"
 #include "core/phase.hpp"
 #include "core/predicates.hpp"
 
@@ -93,6 +94,7 @@ public:
 // The charts forager ships, by name.
 const std::vector<std::string>& chart_names();
 // Throws std::invalid_argument naming the chart and the known ones.
-std::unique_ptr<Chart> make_chart(std::string_view name);
+// `exit`: the ExitHome submachine (the paper's two strategies, Params::exit_home).
+std::unique_ptr<Chart> make_chart(std::string_view name, ExitMode exit = ExitMode::BackoffTurn);
 
 } // namespace forager

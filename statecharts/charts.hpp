@@ -3,9 +3,10 @@
 // Boost.MSM tables are expensive to compile.
 #include <memory>
 
+#include "core/params.hpp"
 #include "statecharts/chart.hpp"
 
 namespace forager {
-std::unique_ptr<Chart> make_paper_chart();
-std::unique_ptr<Chart> make_fixed_chart();
+std::unique_ptr<Chart> make_paper_chart(ExitMode exit);
+std::unique_ptr<Chart> make_fixed_chart(ExitMode exit);
 } // namespace forager

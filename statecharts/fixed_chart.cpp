@@ -9,7 +9,10 @@ namespace {
 using namespace forager::fixed_parts;
 
 // Guards of rows leaving one state are disjoint, and battery low wins everywhere.
-struct Fixed_ : Machine<Fixed_> {
+// `Exit`: how the robot leaves home, ExitHome_ or ExitAlongLine_ (blocks.hpp).
+template <class Exit>
+struct Fixed_ : Machine<Fixed_<Exit>> {
+    using ExitHome = Exit;
     static constexpr const char* name = "fixed";
     using initial_state = Search;
     struct transition_table : boost::mpl::vector<
@@ -35,13 +38,19 @@ struct Fixed_ : Machine<Fixed_> {
         Go< Night,     BatteryLow, all<batt_low, R<N::N3>> >
     > {};
 };
-using Fixed = Sub<Fixed_>;
+template <class Exit> using Fixed = Sub<Fixed_<Exit>>;
+
+template <class Machine>
+std::unique_ptr<Chart> instance() {
+    static const ChartGraph graph = msm_reflect::read_graph<Machine>("fixed");
+    return std::make_unique<msm_reflect::MsmChart<Machine>>(graph);
+}
 
 } // namespace
 
-std::unique_ptr<Chart> make_fixed_chart() {
-    static const ChartGraph graph = msm_reflect::read_graph<Fixed>("fixed");
-    return std::make_unique<msm_reflect::MsmChart<Fixed>>(graph);
+std::unique_ptr<Chart> make_fixed_chart(ExitMode exit) {
+    if (exit == ExitMode::EdgeFollow) return instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>>>();
+    return instance<Fixed<ExitHome>>();
 }
 
 } // namespace forager

@@ -129,6 +129,7 @@ using rest_over = Var<Pred::rest_over>;
 using backoff_done = Var<Pred::backoff_done>;
 using turn_done = Var<Pred::turn_done>;
 using grip_done = Var<Pred::grip_done>;
+using follow_done = Var<Pred::follow_done>;
 template <class E> using no = Not<E>;
 template <class... E> using all = All<E...>;
 template <class... E> using any = Any<E...>;

@@ -22,7 +22,6 @@ struct Avoid_ : Machine<Avoid_> {
     > {};
 };
 using Avoid = Sub<Avoid_>;
-using ExitHome = Sub<ExitHome_<>>;
 
 // Search = Wandering + Avoid Edges + Avoid Obstacle (section 2).
 struct Search_ : Machine<Search_> {
@@ -45,7 +44,10 @@ using Return = Sub<Return_<Avoid, edge, all<touch, R<N::N7>>>>;
 using Night = Sub<Night_<Return, R<N::paper::N8>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
 
-struct Paper_ : Machine<Paper_> {
+// `Exit`: how the robot leaves home, ExitHome_ or ExitAlongLine_ (blocks.hpp).
+template <class Exit>
+struct Paper_ : Machine<Paper_<Exit>> {
+    using ExitHome = Exit;
     static constexpr const char* name = "paper";
     using initial_state = Search;
     struct transition_table : boost::mpl::vector<
@@ -70,13 +72,19 @@ struct Paper_ : Machine<Paper_> {
         Go< Night,     BatteryLow, all<batt_low, R<N::N3>> >
     > {};
 };
-using Paper = Sub<Paper_>;
+template <class Exit> using Paper = Sub<Paper_<Exit>>;
+
+template <class Machine>
+std::unique_ptr<Chart> instance() {
+    static const ChartGraph graph = msm_reflect::read_graph<Machine>("paper");
+    return std::make_unique<msm_reflect::MsmChart<Machine>>(graph);
+}
 
 } // namespace
 
-std::unique_ptr<Chart> make_paper_chart() {
-    static const ChartGraph graph = msm_reflect::read_graph<Paper>("paper");
-    return std::make_unique<msm_reflect::MsmChart<Paper>>(graph);
+std::unique_ptr<Chart> make_paper_chart(ExitMode exit) {
+    if (exit == ExitMode::EdgeFollow) return instance<Paper<Sub<ExitAlongLine_<>>>>();
+    return instance<Paper<Sub<ExitHome_<>>>>();
 }
 
 } // namespace forager

@@ -66,6 +66,31 @@ TEST_P(BothCharts, CollectsAnObjectWhenHomeIsClear) {
     collect_one(d);
 }
 
+// The paper's first exit strategy (--exit-home edge-follow): back off, turn,
+// follow the line away from home for exit_follow_s, turn in, search.
+TEST_P(BothCharts, EdgeFollowExitFollowsTheLineAwayThenTurnsIn) {
+    Params p;
+    p.exit_home = ExitMode::EdgeFollow;
+    Drive d(GetParam(), p);
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Grasp", field().object()));
+    ASSERT_TRUE(d.until("Release", field().object().hive(), 30.0));
+    ASSERT_TRUE(d.until("ExitHome/Backoff", field().hive(), 2.0));
+    EXPECT_NEAR(d.time_in("ExitHome/Backoff", field()), p.backoff_s, 0.05);
+    EXPECT_NEAR(d.time_in("ExitHome/Turn", field()), p.turn_s, 0.05);
+    ASSERT_EQ(d.c.state_path(), "ExitHome/FollowOut");
+    d.tick(field());
+    EXPECT_LT(d.last.left, d.last.right) << "on white it turns left, toward the line it keeps on its left";
+    d.tick(field().line());
+    EXPECT_GT(d.last.left, d.last.right) << "on the line it turns right, back to the edge";
+    EXPECT_NEAR(d.time_in("ExitHome/FollowOut", field()) + 2 * d.dt, p.exit_follow_s, 0.05);
+    ASSERT_EQ(d.c.state_path(), "ExitHome/TurnIn");
+    d.tick(field());
+    EXPECT_EQ(d.last, (MotorCommand{p.turn_power, -p.turn_power, 0})) << "turns right, away from the line";
+    EXPECT_NEAR(d.time_in("ExitHome/TurnIn", field()) + d.dt, p.turn_s, 0.05);
+    EXPECT_EQ(d.c.state_path(), "Search/Wander");
+}
+
 TEST_P(BothCharts, EdgeWhileWanderingAvoidsThenWanders) {
     Drive d(GetParam());
     d.run(1.0, field());

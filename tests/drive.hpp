@@ -30,7 +30,7 @@ inline std::string obstacle_avoid(const std::string& chart) {
 }
 
 struct Drive {
-    explicit Drive(const std::string& chart, Params p = {}) : c(make_chart(chart), p) {}
+    explicit Drive(const std::string& chart, Params p = {}) : c(make_chart(chart, p.exit_home), p) {}
     Controller c;
     double t = 0.0;
     double dt = 0.02;

@@ -46,7 +46,7 @@ TEST(Predicates, TimersHoldOnlyInTheirOwnPhase) {
     c.phase = Phase::Wander;
     const Predicates wander = at(r, c);
     EXPECT_FALSE(wander[Pred::backoff_done] || wander[Pred::turn_done] || wander[Pred::grip_done] ||
-                 wander[Pred::rest_over]);
+                 wander[Pred::rest_over] || wander[Pred::follow_done]);
     c.phase = Phase::Backoff;
     c.phase_s = 2.99;
     EXPECT_FALSE(at(r, c)[Pred::backoff_done]);
@@ -64,6 +64,12 @@ TEST(Predicates, TimersHoldOnlyInTheirOwnPhase) {
     c.phase = Phase::Release;
     c.phase_s = 1.0;
     EXPECT_TRUE(at(r, c)[Pred::grip_done]);
+    c.phase = Phase::FollowOut;
+    c.phase_s = Params{}.exit_follow_s - 0.01;
+    EXPECT_FALSE(at(r, c)[Pred::follow_done]);
+    c.phase_s = Params{}.exit_follow_s;
+    EXPECT_TRUE(at(r, c)[Pred::follow_done]);
+    EXPECT_FALSE(at(r, c)[Pred::turn_done]) << "following out is not turning";
 }
 
 TEST(Predicates, WorkOverAfterFiveMinutes) {

@@ -28,10 +28,12 @@ struct Pan {
 
 class Spin {
 public:
+    // "fixed", or "fixed:edge-follow" for the chart with the paper's first exit strategy.
     explicit Spin(const std::string& chart) : dir_(fs::temp_directory_path() / ("forager_spin_" + chart + "_" + std::to_string(::getpid()))) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
-        chart_ = make_chart(chart);
+        const auto colon = chart.find(':');
+        chart_ = make_chart(chart.substr(0, colon), colon == std::string::npos ? ExitMode::BackoffTurn : ExitMode::EdgeFollow);
         std::ofstream(dir_ / "model.pml") << verify::to_promela(chart_->graph());
     }
     ~Spin() {
@@ -93,7 +95,12 @@ bool spin_holds(Spin& spin, const std::string& check, std::string& why) {
 } // namespace
 
 class SpinAgrees : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed"));
+INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed", "fixed:edge-follow"),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                             std::string n = i.param;
+                             for (char& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+                             return n;
+                         });
 
 TEST_P(SpinAgrees, OnEveryCheck) {
     Spin spin(GetParam());
@@ -109,7 +116,7 @@ TEST_P(SpinAgrees, OnEveryCheck) {
         violated += c.holds() ? 0 : 1;
     }
     // The paper chart must give SPIN something to find, the fixed one nothing.
-    if (GetParam() == "paper") EXPECT_GE(violated, 5);
+    if (GetParam().rfind("paper", 0) == 0) EXPECT_GE(violated, 5);
     else EXPECT_EQ(violated, 0);
 }
 

@@ -10,6 +10,7 @@ std::optional<Pred> timer_of(Phase p) {
     case Phase::Grasp:
     case Phase::Release: return Pred::grip_done;
     case Phase::Rest: return Pred::rest_over;
+    case Phase::FollowOut: return Pred::follow_done;
     default: return std::nullopt;
     }
 }
@@ -19,7 +20,7 @@ bool admissible(const Env& e, Phase phase, Predicates v) {
     if (e.work && !v[Pred::work_over]) return false;
     if (e.work_reset && v[Pred::work_over]) return false;
     const auto timer = timer_of(phase);
-    for (Pred t : {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over}) {
+    for (Pred t : kTimers) {
         if (!v[t]) continue;
         if (timer != t) return false; // a timer holds only in its own phase
         if (e.fresh) return false;    // ... and not on the tick it starts
@@ -52,8 +53,9 @@ const std::vector<Assumption>& assumptions() {
                             "recovers as soon as the motors stop"},
         {"work-until-rest", "once work_over holds it holds until a rest ends, and it is false on the tick after -- "
                             "the work clock only restarts when a rest ends and 300 s cannot pass in one tick"},
-        {"timers-own-phase", "backoff_done, turn_done, grip_done, rest_over hold only while their phase runs (Backoff, "
-                             "Turn, Grasp/Release, Rest) -- the controller computes them from the leaf's own timer"},
+        {"timers-own-phase", "backoff_done, turn_done, grip_done, rest_over, follow_done hold only while their phase "
+                             "runs (Backoff, Turn/Align, Grasp/Release, Rest, FollowOut) -- the controller computes them "
+                             "from the leaf's own timer"},
         {"timers-start-false", "a timer is false on the tick its leaf is (re-)entered -- the timer restarts on "
                                "every transition and 20 ms is far below 1 s"},
         {"timers-monotone", "once a phase timer has elapsed it stays elapsed until the next transition -- time does "

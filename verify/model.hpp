@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // The environment the checker assumes around the chart: which valuations of
 // the predicates can follow which, given what the environment remembers
 // (battery latched, work clock, phase timer, gripper). Every assumption is
@@ -27,6 +28,9 @@ struct Env {
 
 // The timer predicate a phase runs, if any.
 std::optional<Pred> timer_of(Phase p);
+// Every phase timer predicate.
+inline constexpr std::array<Pred, 5> kTimers = {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over,
+                                                 Pred::follow_done};
 
 // Can the environment, remembering `e`, present valuation v while the chart's leaf runs `phase`?
 bool admissible(const Env& e, Phase phase, Predicates v);

@@ -120,7 +120,7 @@ std::string to_promela(const ChartGraph& g) {
     for (const auto& n : g.named) o << "#define " << n.name << " (" << n.expr << ")\n";
     o << "\n/* leaves by phase, ways home, and the progress rows */\n";
     for (Phase ph : {Phase::Wander, Phase::Backoff, Phase::Turn, Phase::Grasp, Phase::Straight, Phase::EdgeFollow,
-                     Phase::Align, Phase::Release, Phase::Rest, Phase::Stopped}) {
+                     Phase::Align, Phase::FollowOut, Phase::Release, Phase::Rest, Phase::Stopped}) {
         std::string name = phase_name(ph);
         std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
         o << "#define IS_" << name << "(x) " << set_macro(g, [ph](const StateInfo& s) { return s.phase == ph; }) << "\n";
@@ -134,9 +134,16 @@ std::string to_promela(const ChartGraph& g) {
     for (std::size_t r = 0; r < g.rows.size(); ++r)
         if (facts.progress[r]) progress += (progress.empty() ? "" : " || ") + std::string("x == ") + num(static_cast<int>(r));
     o << "#define PROGRESS(x) " << (progress.empty() ? "false" : "(" + progress + ")") << "\n";
-    o << "#define TIMED(x) (IS_BACKOFF(x) || IS_TURN(x) || IS_GRASP(x) || IS_RELEASE(x) || IS_REST(x))\n"
-      << "#define TIMER_NOW(x) ((IS_BACKOFF(x) && backoff_done) || (IS_TURN(x) && turn_done) || "
-         "((IS_GRASP(x) || IS_RELEASE(x)) && grip_done) || (IS_REST(x) && rest_over))\n";
+    // Each timer and the leaves it runs in, from verify/model.cpp's timer_of.
+    std::string timed, timer_now;
+    for (Pred t : kTimers) {
+        const std::string leaves = set_macro(g, [t](const StateInfo& s) { return !s.composite && timer_of(s.phase) == t; });
+        o << "#define TIMER_" << pred_name(t) << "(x) " << leaves << "\n";
+        timed += (timed.empty() ? "" : " || ") + std::string("TIMER_") + pred_name(t) + "(x)";
+        timer_now += (timer_now.empty() ? "" : " || ") + std::string("(TIMER_") + pred_name(t) + "(x) && " + pred_name(t) + ")";
+    }
+    o << "#define TIMED(x) (" << timed << ")\n"
+      << "#define TIMER_NOW(x) (" << timer_now << ")\n";
     // Row guards with edge forced false: did the edge cause the row?
     std::string noedge;
     const std::regex edge_word("\\bedge\\b");
@@ -167,14 +174,15 @@ std::string to_promela(const ChartGraph& g) {
       << "  if\n  :: e_batt -> batt_low = true\n  :: else -> if :: !frozen -> batt_low = true :: batt_low = false fi\n  fi;\n"
       << "  if\n  :: e_work -> work_over = true\n  :: e_reset || frozen -> work_over = false\n"
       << "  :: else -> if :: work_over = true :: work_over = false fi\n  fi;\n"
-      << "  backoff_done = false; turn_done = false; grip_done = false; rest_over = false;\n"
-      << "  if\n  :: e_fresh -> skip\n"
-      << "  :: else ->\n    if\n"
-      << "    :: IS_BACKOFF(leaf) -> if :: e_elapsed -> backoff_done = true :: else -> if :: backoff_done = true :: skip fi fi\n"
-      << "    :: IS_TURN(leaf) -> if :: e_elapsed -> turn_done = true :: else -> if :: turn_done = true :: skip fi fi\n"
-      << "    :: IS_GRASP(leaf) || IS_RELEASE(leaf) -> if :: e_elapsed -> grip_done = true :: else -> if :: grip_done = true :: skip fi fi\n"
-      << "    :: IS_REST(leaf) -> if :: e_elapsed -> rest_over = true :: else -> if :: rest_over = true :: skip fi fi\n"
-      << "    :: else -> skip\n    fi\n  fi\n}\n\n";
+      << " ";
+    for (Pred t : kTimers) o << " " << pred_name(t) << " = false;";
+    o << "\n  if\n  :: e_fresh -> skip\n"
+      << "  :: else ->\n    if\n";
+    for (Pred t : kTimers) {
+        const std::string n = pred_name(t);
+        o << "    :: TIMER_" << n << "(leaf) -> if :: e_elapsed -> " << n << " = true :: else -> if :: " << n << " = true :: skip fi fi\n";
+    }
+    o << "    :: else -> skip\n    fi\n  fi\n}\n\n";
 
     o << "active proctype robot() {\n  enter0();\n  find_leaf();\n  do\n  :: atomic {\n"
       << "    choose_inputs();\n    before = leaf;\n";

@@ -18,6 +18,15 @@ CLI::Option* add_chart_option(CLI::App& app, std::string& chart) {
         ->capture_default_str();
 }
 
+CLI::Option* add_exit_home_option(CLI::App& app, std::optional<ExitMode>& exit) {
+    return app
+        .add_option_function<std::string>(
+            "--exit-home", [&exit](const std::string& v) { exit = v == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn; },
+            "leaving home: backoff-turn (the paper's final strategy, default) or edge-follow (its first: follow the "
+            "line away for exit_follow_s)")
+        ->check(CLI::IsMember({"backoff-turn", "edge-follow"}));
+}
+
 namespace {
 void emit(const std::string& out_path, const std::string& text) {
     if (out_path.empty() || out_path == "-") std::cout << text;
@@ -39,14 +48,15 @@ verify::Trace read_trace(const std::string& path, const ChartGraph& g) {
 
 Run add_dot(CLI::App& app) {
     auto* cmd = app.add_subcommand("dot", "write the chart as a Graphviz drawing (generated from the MSM table)");
-    struct Opts { std::string chart = "fixed"; std::string out; std::string highlight; };
+    struct Opts { std::string chart = "fixed"; std::string out; std::string highlight; std::optional<ExitMode> exit; };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
+    add_exit_home_option(*cmd, o->exit);
     cmd->add_option("-o,--output", o->out, "write to FILE instead of standard output");
     cmd->add_option("--highlight", o->highlight, "colour the path of a counterexample TRACE.json (forager check --trace-dir)");
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
-        const auto chart = make_chart(o->chart);
+        const auto chart = make_chart(o->chart, o->exit.value_or(ExitMode::BackoffTurn));
         DotStyle style;
         if (!o->highlight.empty()) {
             const verify::Trace t = read_trace(o->highlight, chart->graph());
@@ -62,12 +72,13 @@ Run add_dot(CLI::App& app) {
 
 Run add_summary(CLI::App& app) {
     auto* cmd = app.add_subcommand("summary", "print the chart's states, rows and negotiators");
-    struct Opts { std::string chart = "fixed"; };
+    struct Opts { std::string chart = "fixed"; std::optional<ExitMode> exit; };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
+    add_exit_home_option(*cmd, o->exit);
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
-        std::cout << summary(make_chart(o->chart)->graph());
+        std::cout << summary(make_chart(o->chart, o->exit.value_or(ExitMode::BackoffTurn))->graph());
         return 0;
     };
 }

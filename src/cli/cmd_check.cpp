@@ -18,9 +18,11 @@ Run add_check(CLI::App& app) {
         std::string chart = "fixed";
         std::string json, promela, trace_dir;
         int traces = 2;
+        std::optional<ExitMode> exit;
     };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
+    add_exit_home_option(*cmd, o->exit);
     cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
     cmd->add_option("--promela", o->promela,
                     "also write the chart as a Promela model to FILE; SPIN then gives the verdict, so the command "
@@ -29,7 +31,7 @@ Run add_check(CLI::App& app) {
     cmd->add_option("--traces", o->traces, "counterexamples printed per violated check")->check(CLI::NonNegativeNumber)->capture_default_str();
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
-        const auto chart = make_chart(o->chart);
+        const auto chart = make_chart(o->chart, o->exit.value_or(ExitMode::BackoffTurn));
         const verify::Report report = verify::check_chart(*chart);
         const ChartGraph& g = chart->graph();
         if (!o->json.empty()) write_file_atomic(o->json, verify::report_json(report, g).dump(2) + "\n");

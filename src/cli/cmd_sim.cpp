@@ -20,6 +20,7 @@ Run add_sim(CLI::App& app) {
         std::uint64_t seed = 1;
         std::string json;
         std::string scenario, svg, html, wander;
+        std::optional<ExitMode> exit;
     };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->mission.chart);
@@ -45,6 +46,7 @@ Run add_sim(CLI::App& app) {
     add_fault_options(*cmd, o->mission.faults);
     cmd->add_option("--wander", o->wander, "strategy: motor-power (the paper's final, default) or random (forward/left/right moves, its first)")
         ->check(CLI::IsMember({"motor-power", "random"}));
+    add_exit_home_option(*cmd, o->exit);
     cmd->add_option("--svg", o->svg, "draw the arena and the robot's path, coloured by state, to FILE");
     cmd->add_option("--html", o->html, "write a self-contained replay page to FILE (open it in a browser)");
     return [cmd, o, seed, duration]() -> int {
@@ -54,6 +56,7 @@ Run add_sim(CLI::App& app) {
                                                      : sim::load_scenario(o->scenario, seed_override);
         if (duration->count() == 0) o->mission.duration_s = sc.duration_s;
         if (o->wander == "random") sc.params.wander = WanderMode::RandomMoves;
+        if (o->exit) sc.params.exit_home = *o->exit;
         if (!o->svg.empty() || !o->html.empty()) o->mission.record_every_s = 0.1;
         sim::MissionResult r = sim::run_mission(sc.arena, sc.params, sc.robot, o->mission);
         r.recording.title = "forager sim --chart " + o->mission.chart + " --seed " + std::to_string(sc.params.seed) +

@@ -48,6 +48,7 @@ Run add_sweep(CLI::App& app) {
            "--wander", [o](const std::string& v) { o->sweep.wander = v == "random" ? WanderMode::RandomMoves : WanderMode::MotorPower; },
            "strategy: motor-power (the paper's final, default) or random (forward/left/right moves, its first)")
         ->check(CLI::IsMember({"motor-power", "random"}));
+    add_exit_home_option(*cmd, o->sweep.exit_home);
     cmd->add_option("--out", o->sweep.out, "JSON-lines file; seeds already in it are skipped")->required();
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;

@@ -3,6 +3,7 @@
 // when run: 0 success, 1 a finding (a violated check), 2 usage or input error.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "statecharts/chart.hpp"
@@ -14,6 +15,10 @@ using Run = std::function<int()>;
 
 // A chart name option shared by the subcommands: --chart paper|fixed.
 CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
+
+// The exit-home strategy, which picks the chart's ExitHome submachine:
+// --exit-home backoff-turn|edge-follow (the paper's final and first strategies).
+CLI::Option* add_exit_home_option(CLI::App& app, std::optional<ExitMode>& exit);
 
 // Reads a JSON trace written by `forager check --trace-dir` (throws, naming the file).
 verify::Trace read_trace(const std::string& path, const ChartGraph& g);

@@ -9,6 +9,11 @@ namespace forager {
 // forward, left and right moves; finally random power on each motor.
 enum class WanderMode : std::uint8_t { MotorPower, RandomMoves };
 
+// How the robot leaves home after a release or a rest (paper, section 4, "Exit
+// Home Strategy"): first edge following for a while, finally back off and turn.
+// The two are different charts' ExitHome submachines (make_chart).
+enum class ExitMode : std::uint8_t { BackoffTurn, EdgeFollow };
+
 struct Params {
     // Sensor predicates (paper, section 2).
     double object_light_above = 50.0; // gripper light > 50: object found
@@ -38,6 +43,8 @@ struct Params {
     double wander_period_s = 1.0; //   ... and draws again after this long
     WanderMode wander = WanderMode::MotorPower; // the paper's final strategy
     bool exit_turn_random = false; // leaving home: turn right, toward the area (false), or to a random side (true)
+    ExitMode exit_home = ExitMode::BackoffTurn; // the paper's final strategy
+    double exit_follow_s = 8.0;   // ExitMode::EdgeFollow: follow the line away from home this long (about 1.2 m)
 
     std::uint64_t seed = 1; // wandering and turn-direction randomness
 };

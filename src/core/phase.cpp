@@ -11,6 +11,7 @@ const char* phase_name(Phase p) {
     case Phase::Straight: return "Straight";
     case Phase::EdgeFollow: return "EdgeFollow";
     case Phase::Align: return "Align";
+    case Phase::FollowOut: return "FollowOut";
     case Phase::Release: return "Release";
     case Phase::Rest: return "Rest";
     case Phase::Stopped: return "Stopped";
@@ -26,6 +27,7 @@ bool wheels_turn(Phase p) {
     case Phase::Straight:
     case Phase::EdgeFollow:
     case Phase::Align: return true;
+    case Phase::FollowOut: return true;
     case Phase::Grasp:
     case Phase::Release:
     case Phase::Rest:

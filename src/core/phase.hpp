@@ -13,6 +13,7 @@ enum class Phase : std::uint8_t {
     Straight,   // straight run until the black line
     EdgeFollow, // proportional line following until the hive
     Align,      // turn left for turn_s where the straight run met the line (fixed)
+    FollowOut,  // leaving home along the line, line on the left, for exit_follow_s (the paper's first exit)
     Release,    // open the gripper for grip_s
     Rest,       // motors off for rest_s
     Stopped,    // motors off for good (battery low, at home)

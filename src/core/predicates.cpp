@@ -14,6 +14,7 @@ const char* pred_name(Pred p) {
     case Pred::backoff_done: return "backoff_done";
     case Pred::turn_done: return "turn_done";
     case Pred::grip_done: return "grip_done";
+    case Pred::follow_done: return "follow_done";
     }
     return "?";
 }
@@ -43,6 +44,7 @@ Predicates sense(const Readings& r, const Clocks& c, const Params& p) {
     out.set(Pred::turn_done, (c.phase == Phase::Turn || c.phase == Phase::Align) && c.phase_s >= p.turn_s);
     out.set(Pred::grip_done,
             (c.phase == Phase::Grasp || c.phase == Phase::Release) && c.phase_s >= p.grip_s);
+    out.set(Pred::follow_done, c.phase == Phase::FollowOut && c.phase_s >= p.exit_follow_s);
     return out;
 }
 

@@ -23,14 +23,15 @@ enum class Pred : std::uint8_t {
     backoff_done, // backing off, and 3 s elapsed
     turn_done,    // turning, and 1 s elapsed
     grip_done,    // grasping or releasing, and the gripper time elapsed
+    follow_done,  // leaving home along the line, and exit_follow_s elapsed
 };
-inline constexpr int kPredCount = 10;
+inline constexpr int kPredCount = 11;
 
 constexpr std::uint16_t bit(Pred p) { return static_cast<std::uint16_t>(1u << static_cast<unsigned>(p)); }
 const char* pred_name(Pred p);
 inline constexpr std::array<Pred, kPredCount> kAllPreds = {
     Pred::obj,       Pred::edge,      Pred::touch,        Pred::hive,      Pred::batt_low,
-    Pred::work_over, Pred::rest_over, Pred::backoff_done, Pred::turn_done, Pred::grip_done};
+    Pred::work_over, Pred::rest_over, Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::follow_done};
 
 // A valuation of all predicates, one bit each (plain data: copy, compare, hash).
 struct Predicates {

@@ -107,6 +107,12 @@ usage sweep --seeds 1-2 --imbalance 5 --out "$tmp/x.jsonl"
 grep -q '^fixed \[drop=0.5 touch-stuck=1-20\]: 2 missions' "$tmp/r.txt" || fail "faults not grouped: $(cat "$tmp/r.txt")"
 # strategies: --wander random is its own group.
 usage sim --wander zigzag
+usage sim --exit-home teleport
+usage check --exit-home teleport
+"$forager" check --chart fixed --exit-home edge-follow >/dev/null || fail "check --exit-home edge-follow should hold on fixed"
+"$forager" summary --exit-home edge-follow | grep -q 'ExitHome/FollowOut' || fail "summary lacks the edge-follow exit"
+"$forager" sweep --seeds 1-2 --duration 30 --exit-home edge-follow --out "$tmp/e.jsonl" 2>/dev/null || fail "sweep --exit-home"
+"$forager" report "$tmp/e.jsonl" | grep -q '^fixed {exit-home=edge-follow}: 2 missions' || fail "exit strategy not grouped"
 "$forager" sweep --seeds 1-2 --duration 30 --wander random --out "$tmp/w.jsonl" 2>/dev/null || fail "sweep --wander"
 "$forager" report "$tmp/w.jsonl" | grep -q '^fixed {wander=random-moves}: 2 missions' || fail "strategy not grouped"
 echo "cli usage: ok"

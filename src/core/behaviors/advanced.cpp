@@ -72,7 +72,8 @@ const char* BatteryLow::behavior(Phase phase) const {
     return phase == Phase::Stopped ? "Battery Low" : way_home.behavior(phase);
 }
 
-MotorCommand ExitHome::act(Phase phase, const Params& params) const {
+MotorCommand ExitHome::act(Phase phase, const Readings& r, const Params& params) const {
+    if (phase == Phase::FollowOut) return general::edge_following_line_left(r.floor_light, params);
     if (phase == Phase::Turn && !params.exit_turn_random) return basic::turn_right(params.turn_power);
     return backoff_and_turn.act(phase, params);
 }
@@ -105,7 +106,7 @@ MotorCommand Behaviors::act(Mission m, Phase phase, const Readings& r, double no
     case Mission::CollectObject: return collect.act(phase, r, params);
     case Mission::ReturnToHive: return return_to_hive.act(phase, r, params);
     case Mission::BatteryLow: return battery_low.act(phase, r, params);
-    case Mission::ExitHome: return exit_home.act(phase, params);
+    case Mission::ExitHome: return exit_home.act(phase, r, params);
     }
     return general::rest();
 }

@@ -53,8 +53,12 @@ struct ExitHome {
     void enter(Phase phase, Predicates /*p*/) {
         if (phase == Phase::Turn) backoff_and_turn.begin_turn();
     }
-    MotorCommand act(Phase phase, const Params& params) const;
-    const char* behavior(Phase phase) const { return phase == Phase::Backoff ? "Backoff" : "Turn"; }
+    // FollowOut (ExitMode::EdgeFollow): after the turn, the line the robot came
+    // home along is on its left; it follows it away from home.
+    MotorCommand act(Phase phase, const Readings& r, const Params& params) const;
+    const char* behavior(Phase phase) const {
+        return phase == Phase::Backoff ? "Backoff" : phase == Phase::FollowOut ? "Edge Following" : "Turn";
+    }
 };
 
 // All advanced behaviors with their own state; the chart's mission picks one.

@@ -31,6 +31,11 @@ MotorCommand edge_following(double floor_light, const Params& p) {
     return basic::forward(clamp(p.edge_speed + turn), clamp(p.edge_speed - turn));
 }
 
+MotorCommand edge_following_line_left(double floor_light, const Params& p) {
+    const MotorCommand m = edge_following(floor_light, p);
+    return basic::forward(m.right, m.left);
+}
+
 MotorCommand rest() { return {0, 0, 0}; }
 
 MotorCommand Avoid::act(Phase phase, const Params& p) const {

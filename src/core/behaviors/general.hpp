@@ -22,6 +22,8 @@ struct Wandering {
 // Proportional line following on the floor light: speed 30, gain 0.7. The
 // robot follows the line's left edge: darker than the target steers left.
 MotorCommand edge_following(double floor_light, const Params& p);
+// The mirror image: the line kept on the robot's left (leaving home the way it came).
+MotorCommand edge_following_line_left(double floor_light, const Params& p);
 
 MotorCommand rest();
 
