@@ -56,8 +56,12 @@ World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
     b2BodyDef ground_def;
     ground_ = world_->CreateBody(&ground_def);
     add_box(ground_, arena.hive.half_w, arena.hive.half_h, arena.hive.center, kHive, false, 0);
-    for (const Box& o : arena.obstacles)
+    const auto echo = [this](const Box& b) { echoes_.push_back({b.center, std::hypot(b.half_w, b.half_h) + 0.05}); };
+    echo(arena.hive);
+    for (const Box& o : arena.obstacles) {
         add_box(ground_, o.half_w, o.half_h, o.center, o.height >= spec.us_beam_height ? kTallObstacle : kObstacle, false, 0);
+        if (o.height >= spec.us_beam_height) echo(o);
+    }
 
     for (std::size_t i = 0; i < arena.objects.size(); ++i) {
         b2BodyDef def;
@@ -194,6 +198,14 @@ void World::step(double dt, const MotorCommand& cmd) {
     bumper_force_n_ = bumper_contacts_.impulse / dt / 10.0; // kg dm/s^2 -> N
 }
 
+bool World::might_echo(Vec from, double dx, double dy, double length) const {
+    for (const Echo& e : echoes_) {
+        const double along = std::clamp((e.centre.x - from.x) * dx + (e.centre.y - from.y) * dy, 0.0, length);
+        if (std::hypot(e.centre.x - (from.x + along * dx), e.centre.y - (from.y + along * dy)) <= e.radius) return true;
+    }
+    return false;
+}
+
 Readings World::sense() {
     Readings r;
     r.floor_light = std::clamp(floor_light_at(to_world(spec_.floor_sensor_x, 0)) + gaussian(noise_, spec_.light_noise), 0.0, 100.0);
@@ -209,8 +221,10 @@ Readings World::sense() {
     for (int k = 0; k < spec_.us_rays; ++k) {
         const double a = heading + (spec_.us_rays == 1 ? 0.0
                                                        : (-1.0 + 2.0 * k / (spec_.us_rays - 1)) * spec_.us_half_angle_deg * kPi / 180);
+        const double dx = std::cos(a), dy = std::sin(a);
+        if (!might_echo(eye, dx, dy, range)) continue;
         SonarRay ray;
-        world_->RayCast(&ray, v2(eye), v2({eye.x + range * std::cos(a), eye.y + range * std::sin(a)}));
+        world_->RayCast(&ray, v2(eye), v2({eye.x + range * dx, eye.y + range * dy}));
         nearest = std::min(nearest, static_cast<double>(ray.fraction));
     }
     r.ultrasonic_cm = nearest >= 1.0 ? 255.0 : std::clamp(nearest * range * 10.0 + gaussian(noise_, spec_.us_noise_cm), 0.0, 255.0);

@@ -51,6 +51,11 @@ private:
         void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override;
     };
 
+    // Whether a ray could reach a box that echoes (bounding circles, with a
+    // margin): the ultrasonic skips Box2D's ray cast when none could, which
+    // changes no reading and spares most casts (docs/simulator.md, Speed).
+    bool might_echo(Vec from, double dx, double dy, double length) const;
+
     Vec to_world(double bx, double by) const;
     bool in_jaws(Vec p) const;
     double floor_light_at(Vec p) const;
@@ -63,6 +68,8 @@ private:
     b2Body* ground_ = nullptr;
     b2Body* robot_ = nullptr;
     std::vector<b2Body*> objects_;
+    struct Echo { Vec centre; double radius; };
+    std::vector<Echo> echoes_; // the hive and tall obstacles
     b2Joint* grip_ = nullptr;
     BumperForce bumper_contacts_;
     double bumper_force_n_ = 0; // over the last step
