@@ -38,6 +38,16 @@ std::string top_of(const std::string& path) { return path.substr(0, path.find('/
 double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
 } // namespace
 
+bool confined(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius) {
+    if (recent.empty()) return false;
+    bool in_place = true, at_home = true;
+    for (const auto& q : recent) {
+        in_place = in_place && dist(q.second, recent.front().second) < radius;
+        at_home = at_home && dist(q.second, arena.hive.center) < arena.home_radius;
+    }
+    return in_place || at_home;
+}
+
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt) {
     const auto wall0 = std::chrono::steady_clock::now();
     Controller controller(make_chart(opt.chart, params.exit_home), params);
@@ -141,9 +151,8 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
                 next_sample = t + 1.0;
                 recent.push_back({t, {p.x, p.y}});
                 while (recent.front().first < t - opt.stuck_window_s) recent.pop_front();
-                bool confined = t - last_delivery >= opt.stuck_window_s && recent.front().first <= t - opt.stuck_window_s + 1;
-                for (const auto& q : recent) confined = confined && dist(q.second, recent.front().second) < opt.stuck_radius;
-                if (confined) res.failures.push_back({"stuck", t, p.x, p.y});
+                const bool long_enough = t - last_delivery >= opt.stuck_window_s && recent.front().first <= t - opt.stuck_window_s + 1;
+                if (long_enough && confined(recent, arena, opt.stuck_radius)) res.failures.push_back({"stuck", t, p.x, p.y});
             }
         }
         MotorCommand applied = cmd;

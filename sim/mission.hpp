@@ -1,8 +1,10 @@
 #pragma once
 // One mission: the real Controller drives the simulated robot through the same
 // Readings -> MotorCommand interface forager-ev3 uses, and the run is measured.
+#include <deque>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/params.hpp"
@@ -34,8 +36,11 @@ struct MissionOptions {
     double duration_s = 1200;      // 20 minutes: four work cycles and their rests
     double physics_dt = 1.0 / 60;  // fixed Box2D step
     double control_dt = 0.02;      // 50 Hz control ticks
-    double stuck_window_s = 90;    // stuck: no delivery while confined for this long ...
-    double stuck_radius = 4.0;     // ... within this radius (dm), not resting
+    // stuck: no delivery while confined for this long, not resting: within
+    // stuck_radius (dm) of one place, or never out of the home area (the
+    // paper's "stuck and unable to leave the home area")
+    double stuck_window_s = 90;
+    double stuck_radius = 4.0;
     // escaped: wholly outside the line for this long. An edge follower that
     // overshoots a 2 cm line head-on swings out and back within a second;
     // leaving the area is staying out.
@@ -67,6 +72,10 @@ struct MissionResult {
     Recording recording; // when MissionOptions::record_every_s > 0
     bool has(const std::string& kind) const;
 };
+
+// Stuck's two shapes, over (time, position) samples of the stuck window: all
+// within `radius` of the first, or all in the home area.
+bool confined(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
 
 // Throws std::runtime_error if the trace cannot be written.
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt);

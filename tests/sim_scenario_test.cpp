@@ -109,6 +109,16 @@ MissionResult run_scenario(const std::string& file, const std::string& chart) {
 }
 } // namespace
 
+TEST(ScenarioOutcome, CrowdedHomeDefeatsPaperButNotFixed) {
+    const MissionResult paper = run_scenario("home-crowded.toml", "paper");
+    EXPECT_LT(paper.delivered, paper.objects) << "the objects at home press the bumper and turn it back";
+    EXPECT_TRUE(paper.has("escaped") || paper.has("stuck"));
+    const MissionResult fixed = run_scenario("home-crowded.toml", "fixed");
+    EXPECT_EQ(fixed.delivered, fixed.objects);
+    EXPECT_FALSE(fixed.has("escaped"));
+    EXPECT_FALSE(fixed.has("stuck"));
+}
+
 TEST(ScenarioOutcome, ObstacleNearTheLinePushesPaperOutButNotFixed) {
     const MissionResult paper = run_scenario("obstacle-near-line.toml", "paper");
     EXPECT_TRUE(paper.has("escaped")) << "the edge restarts paper's backoff until it is out";
@@ -117,4 +127,21 @@ TEST(ScenarioOutcome, ObstacleNearTheLinePushesPaperOutButNotFixed) {
     const MissionResult fixed = run_scenario("obstacle-near-line.toml", "fixed");
     EXPECT_FALSE(fixed.has("escaped"));
     EXPECT_GE(fixed.delivered, 1);
+}
+
+// Stuck has two shapes: confined to one small place, or never out of the home
+// area (the paper's "unable to leave the home area"), however far it roams there.
+TEST(MissionFailures, StuckIsOnePlaceOrNeverLeavingHome) {
+    const Arena a = default_arena(3); // hive at (8.7, -5.7), home radius 7 dm
+    std::deque<std::pair<double, Vec>> in_place, roaming_home, leaving;
+    for (int i = 0; i <= 90; ++i) {
+        const double t = i;
+        in_place.push_back({t, {-5.0 + 0.01 * i, 3.0}});                           // far from home, within 1 dm
+        roaming_home.push_back({t, {8.7 - 6.5 * (i % 2), -5.7 + 0.5 * (i % 3)}}); // 6.5 dm swings, at home
+        leaving.push_back({t, {8.7 - 0.1 * i, -5.7}});                             // 9 dm along the bottom: out of home
+    }
+    EXPECT_TRUE(confined(in_place, a, 4.0));
+    EXPECT_TRUE(confined(roaming_home, a, 4.0));
+    EXPECT_FALSE(confined(leaving, a, 4.0));
+    EXPECT_FALSE(confined({}, a, 4.0));
 }
