@@ -58,6 +58,10 @@ World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
     add_box(ground_, arena.hive.half_w, arena.hive.half_h, arena.hive.center, kHive, false, 0);
     const auto echo = [this](const Box& b) { echoes_.push_back({b.center, std::hypot(b.half_w, b.half_h) + 0.05}); };
     echo(arena.hive);
+    for (int k = 0; k < spec.us_rays; ++k) {
+        const double offset = spec.us_rays == 1 ? 0.0 : (-1.0 + 2.0 * k / (spec.us_rays - 1)) * spec.us_half_angle_deg * kPi / 180;
+        rays_.push_back({offset, std::cos(offset), std::sin(offset)});
+    }
     for (const Box& o : arena.obstacles) {
         add_box(ground_, o.half_w, o.half_h, o.center, o.height >= spec.us_beam_height ? kTallObstacle : kObstacle, false, 0);
         if (o.height >= spec.us_beam_height) echo(o);
@@ -140,9 +144,12 @@ double World::floor_light_at(Vec p) const {
 
 bool World::escaped() const {
     // Wholly outside: the body no longer overlaps the area the line's outer edge encloses.
+    const float half_w = static_cast<float>(arena_.width / 2 + arena_.line_width / 2);
+    const float half_h = static_cast<float>(arena_.height / 2 + arena_.line_width / 2);
+    const b2Vec2 c = robot_->GetPosition();
+    if (std::abs(c.x) < half_w && std::abs(c.y) < half_h) return false; // centre inside: it overlaps (no GJK)
     b2PolygonShape area;
-    area.SetAsBox(static_cast<float>(arena_.width / 2 + arena_.line_width / 2),
-                  static_cast<float>(arena_.height / 2 + arena_.line_width / 2));
+    area.SetAsBox(half_w, half_h);
     const b2Shape* body = robot_->GetFixtureList()->GetShape();
     for (const b2Fixture* f = robot_->GetFixtureList(); f; f = f->GetNext())
         if (kind_of(f) == kRobot) body = f->GetShape();
@@ -201,7 +208,8 @@ void World::step(double dt, const MotorCommand& cmd) {
 bool World::might_echo(Vec from, double dx, double dy, double length) const {
     for (const Echo& e : echoes_) {
         const double along = std::clamp((e.centre.x - from.x) * dx + (e.centre.y - from.y) * dy, 0.0, length);
-        if (std::hypot(e.centre.x - (from.x + along * dx), e.centre.y - (from.y + along * dy)) <= e.radius) return true;
+        const double ox = e.centre.x - (from.x + along * dx), oy = e.centre.y - (from.y + along * dy);
+        if (ox * ox + oy * oy <= e.radius * e.radius) return true;
     }
     return false;
 }
@@ -218,11 +226,13 @@ Readings World::sense() {
     const double range = 25.5; // 255 cm
     double nearest = 1.0;
     const double heading = robot_->GetAngle();
-    for (int k = 0; k < spec_.us_rays; ++k) {
-        const double a = heading + (spec_.us_rays == 1 ? 0.0
-                                                       : (-1.0 + 2.0 * k / (spec_.us_rays - 1)) * spec_.us_half_angle_deg * kPi / 180);
+    const double ch = std::cos(heading), sh = std::sin(heading);
+    for (const Ray& ray_dir : rays_) {
+        // The cull needs the direction only to well within its 5 mm margin: the
+        // rotated one; a ray that is cast gets its own cos and sin, as always.
+        if (!might_echo(eye, ch * ray_dir.c - sh * ray_dir.s, sh * ray_dir.c + ch * ray_dir.s, range)) continue;
+        const double a = heading + ray_dir.offset;
         const double dx = std::cos(a), dy = std::sin(a);
-        if (!might_echo(eye, dx, dy, range)) continue;
         SonarRay ray;
         world_->RayCast(&ray, v2(eye), v2({eye.x + range * dx, eye.y + range * dy}));
         nearest = std::min(nearest, static_cast<double>(ray.fraction));

@@ -70,6 +70,8 @@ private:
     std::vector<b2Body*> objects_;
     struct Echo { Vec centre; double radius; };
     std::vector<Echo> echoes_; // the hive and tall obstacles
+    struct Ray { double offset, c, s; };
+    std::vector<Ray> rays_; // the ultrasonic's rays: angle from the heading, its cos and sin
     b2Joint* grip_ = nullptr;
     BumperForce bumper_contacts_;
     double bumper_force_n_ = 0; // over the last step
