@@ -27,4 +27,12 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     }
 }
 
+void check_writable(const std::string& path) {
+    const std::string tmp = path + ".tmp";
+    std::ofstream probe(tmp, std::ios::binary | std::ios::trunc);
+    if (!probe) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+    probe.close();
+    std::remove(tmp.c_str());
+}
+
 } // namespace forager

@@ -58,6 +58,9 @@ Run add_sim(CLI::App& app) {
         if (o->wander == "random") sc.params.wander = WanderMode::RandomMoves;
         if (o->exit) sc.params.exit_home = *o->exit;
         if (!o->svg.empty() || !o->html.empty()) o->mission.record_every_s = 0.1;
+        // Every output is checked before the mission writes its trace: all or nothing.
+        for (const std::string* out : {&o->mission.trace_csv, &o->svg, &o->html, &o->json})
+            if (!out->empty()) check_writable(*out);
         sim::MissionResult r = sim::run_mission(sc.arena, sc.params, sc.robot, o->mission);
         r.recording.title = "forager sim --chart " + o->mission.chart + " --seed " + std::to_string(sc.params.seed) +
                             (o->scenario.empty() ? "" : " --scenario " + o->scenario);

@@ -108,6 +108,9 @@ grep -q '^fixed \[drop=0.5 touch-stuck=1-20\]: 2 missions' "$tmp/r.txt" || fail 
 # strategies: --wander random is its own group.
 usage sim --wander zigzag
 usage sim --exit-home teleport
+# several outputs: an unwritable one stops the run before any is written
+usage sim --duration 5 --trace "$tmp/first.csv" --svg "$tmp/no-such-dir/run.svg"
+[ ! -e "$tmp/first.csv" ] || fail "sim wrote its trace although the picture could not be written"
 usage check --exit-home teleport
 "$forager" check --chart fixed --exit-home edge-follow >/dev/null || fail "check --exit-home edge-follow should hold on fixed"
 "$forager" summary --exit-home edge-follow | grep -q 'ExitHome/FollowOut' || fail "summary lacks the edge-follow exit"
