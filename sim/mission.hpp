@@ -33,7 +33,7 @@ std::string faults_label(const Faults& f);
 
 struct MissionOptions {
     std::string chart = "fixed";
-    double duration_s = 1200;      // 20 minutes: four work cycles and their rests
+    double duration_s = 1200;      // 20 minutes: three 5-minute work cycles, their returns and rests
     double physics_dt = 1.0 / 60;  // fixed Box2D step
     double control_dt = 0.02;      // 50 Hz control ticks
     // stuck: no delivery while confined for this long, not resting: within
