@@ -84,6 +84,11 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     LoopOptions loop;
     app.add_option("--chart", chart, "statechart to run")->check(CLI::IsMember(chart_names()))->capture_default_str();
+    std::string exit_home = "backoff-turn";
+    app.add_option("--exit-home", exit_home,
+                   "leaving home: backoff-turn (the paper's final strategy) or edge-follow (its first)")
+        ->check(CLI::IsMember({"backoff-turn", "edge-follow"}))
+        ->capture_default_str();
     app.add_option("--duration", loop.duration_s, "stop after this many seconds (default: run until stopped)")
         ->check(positive(1e9, "seconds"));
     app.add_option("--trace", trace_path, "write one CSV row per tick to FILE (the simulator's format)");
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
     PortConfig ports;
     Params params;
     params.seed = seed;
+    params.exit_home = exit_home == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
     std::unique_ptr<Chart> compiled;
     Brick brick;
     try {
@@ -129,7 +135,7 @@ int main(int argc, char** argv) {
                 }
             }
         check_ports(ports);
-        compiled = make_chart(chart);
+        compiled = make_chart(chart, params.exit_home);
         brick = find_brick(root, ports);
         arm_emergency_stop(motor_command_paths(brick));
     } catch (const std::exception& e) {

@@ -23,6 +23,7 @@ usage() { # WANT ARGS...
 
 qemu-arm -cpu arm926 "$ev3" --help | grep -q -- "--sysfs-root" || fail "--help"
 usage "chart" --chart nope
+usage "exit-home" --exit-home teleport
 usage "--rate" --rate nan
 usage "--rate" --rate 0
 usage "--duration" --duration -1
