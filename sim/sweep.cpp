@@ -50,7 +50,8 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
 
 std::string strategy_label(const std::optional<WanderMode>& wander, const std::optional<ExitMode>& exit_home) {
     std::string s = wander && *wander == WanderMode::RandomMoves ? "wander=random-moves" : "";
-    if (exit_home && *exit_home == ExitMode::EdgeFollow) s += (s.empty() ? "" : " ") + std::string("exit-home=edge-follow");
+    if (exit_home && *exit_home == ExitMode::EdgeFollow)
+        s += (s.empty() ? "" : " ") + std::string("exit-home=") + exit_mode_name(*exit_home);
     return s;
 }
 

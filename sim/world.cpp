@@ -76,7 +76,7 @@ World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
         circle.m_radius = static_cast<float>(arena.object_radius);
         b2FixtureDef fd;
         fd.shape = &circle;
-        fd.density = static_cast<float>(arena.object_mass_kg / (3.141592653589793 * arena.object_radius * arena.object_radius));
+        fd.density = static_cast<float>(arena.object_mass_kg / (kPi * arena.object_radius * arena.object_radius));
         fd.friction = 0.3f;
         fd.userData.pointer = kObjectBase + i;
         body->CreateFixture(&fd);

@@ -40,17 +40,11 @@ struct Fixed_ : Machine<Fixed_<Exit>> {
 };
 template <class Exit> using Fixed = Sub<Fixed_<Exit>>;
 
-template <class Machine>
-std::unique_ptr<Chart> instance() {
-    static const ChartGraph graph = msm_reflect::read_graph<Machine>("fixed");
-    return std::make_unique<msm_reflect::MsmChart<Machine>>(graph);
-}
-
 } // namespace
 
 std::unique_ptr<Chart> make_fixed_chart(ExitMode exit) {
-    if (exit == ExitMode::EdgeFollow) return instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>>>();
-    return instance<Fixed<ExitHome>>();
+    if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>>>("fixed");
+    return msm_reflect::make_instance<Fixed<ExitHome>>("fixed");
 }
 
 } // namespace forager

@@ -170,4 +170,12 @@ private:
     Top machine_;
 };
 
+// A new instance of the chart compiled from `Top`; its graph is read off the
+// table once per chart type (and per strategy the type encodes).
+template <class Top>
+std::unique_ptr<Chart> make_instance(const char* name) {
+    static const ChartGraph graph = read_graph<Top>(name);
+    return std::make_unique<MsmChart<Top>>(graph);
+}
+
 } // namespace forager::msm_reflect

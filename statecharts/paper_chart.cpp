@@ -74,17 +74,11 @@ struct Paper_ : Machine<Paper_<Exit>> {
 };
 template <class Exit> using Paper = Sub<Paper_<Exit>>;
 
-template <class Machine>
-std::unique_ptr<Chart> instance() {
-    static const ChartGraph graph = msm_reflect::read_graph<Machine>("paper");
-    return std::make_unique<msm_reflect::MsmChart<Machine>>(graph);
-}
-
 } // namespace
 
 std::unique_ptr<Chart> make_paper_chart(ExitMode exit) {
-    if (exit == ExitMode::EdgeFollow) return instance<Paper<Sub<ExitAlongLine_<>>>>();
-    return instance<Paper<Sub<ExitHome_<>>>>();
+    if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Paper<Sub<ExitAlongLine_<>>>>("paper");
+    return msm_reflect::make_instance<Paper<Sub<ExitHome_<>>>>("paper");
 }
 
 } // namespace forager

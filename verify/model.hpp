@@ -1,9 +1,9 @@
 #pragma once
-#include <array>
 // The environment the checker assumes around the chart: which valuations of
 // the predicates can follow which, given what the environment remembers
 // (battery latched, work clock, phase timer, gripper). Every assumption is
 // named and justified in assumptions(); everything else about the world is free.
+#include <array>
 #include <optional>
 #include <vector>
 

@@ -174,7 +174,7 @@ std::string to_promela(const ChartGraph& g) {
       << "  if\n  :: e_batt -> batt_low = true\n  :: else -> if :: !frozen -> batt_low = true :: batt_low = false fi\n  fi;\n"
       << "  if\n  :: e_work -> work_over = true\n  :: e_reset || frozen -> work_over = false\n"
       << "  :: else -> if :: work_over = true :: work_over = false fi\n  fi;\n"
-      << " ";
+      << "  /* the phase timers: all false, then the running one as the environment allows */\n ";
     for (Pred t : kTimers) o << " " << pred_name(t) << " = false;";
     o << "\n  if\n  :: e_fresh -> skip\n"
       << "  :: else ->\n    if\n";

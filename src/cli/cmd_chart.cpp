@@ -21,10 +21,13 @@ CLI::Option* add_chart_option(CLI::App& app, std::string& chart) {
 CLI::Option* add_exit_home_option(CLI::App& app, std::optional<ExitMode>& exit) {
     return app
         .add_option_function<std::string>(
-            "--exit-home", [&exit](const std::string& v) { exit = v == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn; },
+            "--exit-home",
+            [&exit](const std::string& v) {
+                exit = v == exit_mode_name(ExitMode::EdgeFollow) ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
+            },
             "leaving home: backoff-turn (the paper's final strategy, default) or edge-follow (its first: follow the "
             "line away for exit_follow_s)")
-        ->check(CLI::IsMember({"backoff-turn", "edge-follow"}));
+        ->check(CLI::IsMember({exit_mode_name(ExitMode::BackoffTurn), exit_mode_name(ExitMode::EdgeFollow)}));
 }
 
 namespace {

@@ -13,6 +13,8 @@ enum class WanderMode : std::uint8_t { MotorPower, RandomMoves };
 // Home Strategy"): first edge following for a while, finally back off and turn.
 // The two are different charts' ExitHome submachines (make_chart).
 enum class ExitMode : std::uint8_t { BackoffTurn, EdgeFollow };
+// Its spelling on the command lines (--exit-home) and in sweep labels.
+constexpr const char* exit_mode_name(ExitMode m) { return m == ExitMode::EdgeFollow ? "edge-follow" : "backoff-turn"; }
 
 struct Params {
     // Sensor predicates (paper, section 2).

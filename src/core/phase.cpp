@@ -26,7 +26,7 @@ bool wheels_turn(Phase p) {
     case Phase::Turn:
     case Phase::Straight:
     case Phase::EdgeFollow:
-    case Phase::Align: return true;
+    case Phase::Align:
     case Phase::FollowOut: return true;
     case Phase::Grasp:
     case Phase::Release:

@@ -84,10 +84,10 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     LoopOptions loop;
     app.add_option("--chart", chart, "statechart to run")->check(CLI::IsMember(chart_names()))->capture_default_str();
-    std::string exit_home = "backoff-turn";
+    std::string exit_home = exit_mode_name(ExitMode::BackoffTurn);
     app.add_option("--exit-home", exit_home,
                    "leaving home: backoff-turn (the paper's final strategy) or edge-follow (its first)")
-        ->check(CLI::IsMember({"backoff-turn", "edge-follow"}))
+        ->check(CLI::IsMember({exit_mode_name(ExitMode::BackoffTurn), exit_mode_name(ExitMode::EdgeFollow)}))
         ->capture_default_str();
     app.add_option("--duration", loop.duration_s, "stop after this many seconds (default: run until stopped)")
         ->check(positive(1e9, "seconds"));
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     PortConfig ports;
     Params params;
     params.seed = seed;
-    params.exit_home = exit_home == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
+    params.exit_home = exit_home == exit_mode_name(ExitMode::EdgeFollow) ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
     std::unique_ptr<Chart> compiled;
     Brick brick;
     try {
