@@ -117,6 +117,7 @@ void read_controller(TableReader& r, Params& p) {
     r.number("object_light_above", p.object_light_above, 0, 100);
     r.number("edge_light_below", p.edge_light_below, 0, 100);
     r.number("hive_cm_below", p.hive_cm_below, 0, 255);
+    r.number("near_hive_cm_below", p.near_hive_cm_below, 0, 255);
     r.number("battery_low_mv", p.battery_low_mv, 0, 10000);
     r.number("work_s", p.work_s, 0, kBig);
     r.number("rest_s", p.rest_s, 0, kBig);
@@ -140,6 +141,8 @@ void read_controller(TableReader& r, Params& p) {
     }
     r.no_others();
     if (p.wander_min_power > p.wander_max_power) r.fail_here("controller: wander_min_power is above wander_max_power");
+    // the checker assumes hive implies near_hive
+    if (p.near_hive_cm_below < p.hive_cm_below) r.fail_here("controller: near_hive_cm_below is below hive_cm_below");
 }
 
 void read_robot(TableReader& r, RobotSpec& s, Arena& a) {

@@ -83,7 +83,11 @@ struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
         Go< Avoid,      Straight,   turn_done >
     > {};
 };
-using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<obstacle>>, all<obstacle, R<N::N7>>>>;
+// On the way home a touch near the hive is the pile of delivered objects (they
+// lie where the robot stops, as far out as 50 cm): push on to the hive, do not
+// turn back (turned back, a return can meet the pile again and again).
+using in_the_way = all<touch, no<near_hive>>;
+using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<in_the_way>>, all<in_the_way, R<N::N7>>>>;
 
 using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;

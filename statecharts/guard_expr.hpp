@@ -123,6 +123,7 @@ using obj = Var<Pred::obj>;
 using edge = Var<Pred::edge>;
 using touch = Var<Pred::touch>;
 using hive = Var<Pred::hive>;
+using near_hive = Var<Pred::near_hive>;
 using batt_low = Var<Pred::batt_low>;
 using work_over = Var<Pred::work_over>;
 using rest_over = Var<Pred::rest_over>;

@@ -18,6 +18,7 @@ struct World {
     World& no_object() { r.gripper_light = 10; return *this; }
     World& hive() { r.ultrasonic_cm = 30; return *this; }
     World& far() { r.ultrasonic_cm = 200; return *this; }
+    World& near_hive() { r.ultrasonic_cm = 60; return *this; } // near_hive, not yet hive
     World& touch(bool t = true) { r.touch = t; return *this; }
     World& battery(double mv) { r.battery_mv = mv; return *this; }
 };

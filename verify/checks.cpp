@@ -223,16 +223,16 @@ Trace lasso(const Ctx& c, const std::vector<int>& comp, int id, const std::vecto
 // --- trapped: transitions fire forever in a frozen world, no progress ---
 CheckResult livelock(const Ctx& c) {
     CheckResult r{"livelock",
-                  "no cycle of transitions, under constant obj/edge/touch/hive with battery fine and work time not "
+                  "no cycle of transitions, under constant obj/edge/touch/hive/near_hive with battery fine and work time not "
                   "over, that never leaves home to search or starts a delivery",
                   {}};
-    const std::uint16_t sensors = bit(Pred::obj) | bit(Pred::edge) | bit(Pred::touch) | bit(Pred::hive);
+    const std::uint16_t sensors = bit(Pred::obj) | bit(Pred::edge) | bit(Pred::touch) | bit(Pred::hive) | bit(Pred::near_hive);
     std::map<std::set<int>, std::size_t> reported; // trapped leaves -> finding
     std::vector<std::vector<std::uint16_t>> worlds_of; // per finding: the frozen worlds that trap it
     // Frozen worlds in order of how much they hold, so the story is the simplest.
     std::vector<std::uint16_t> worlds;
     for (unsigned b = 0; b < kValuations; ++b)
-        if ((b & ~sensors) == 0) worlds.push_back(static_cast<std::uint16_t>(b));
+        if ((b & ~sensors) == 0 && sensors_agree(Predicates{static_cast<std::uint16_t>(b)})) worlds.push_back(static_cast<std::uint16_t>(b));
     std::stable_sort(worlds.begin(), worlds.end(),
                      [](std::uint16_t a, std::uint16_t b) { return __builtin_popcount(a) < __builtin_popcount(b); });
     for (std::uint16_t world : worlds) {
@@ -277,7 +277,7 @@ CheckResult livelock(const Ctx& c) {
             if (minimal) simplest += (simplest.empty() ? "" : " or ") + std::string("{") + to_string(Predicates{w}) + "}";
         }
         r.findings[i].summary += " while " + simplest + " stays sensed (" + std::to_string(traps.size()) +
-                                 " of 16 frozen worlds trap it), battery fine, work time not over: the same "
+                                 " of " + std::to_string(worlds.size()) + " frozen worlds trap it), battery fine, work time not over: the same "
                                  "transitions fire forever";
     }
     return r;

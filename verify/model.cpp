@@ -15,7 +15,10 @@ std::optional<Pred> timer_of(Phase p) {
     }
 }
 
+bool sensors_agree(Predicates v) { return !v[Pred::hive] || v[Pred::near_hive]; } // one ultrasonic, two thresholds
+
 bool admissible(const Env& e, Phase phase, Predicates v) {
+    if (!sensors_agree(v)) return false;
     if (e.batt && !v[Pred::batt_low]) return false;
     if (e.work && !v[Pred::work_over]) return false;
     if (e.work_reset && v[Pred::work_over]) return false;
@@ -47,8 +50,10 @@ Env next_env(const Env& e, Phase before, Phase after, Predicates v, bool fired) 
 
 const std::vector<Assumption>& assumptions() {
     static const std::vector<Assumption> list = {
-        {"sensors-free", "obj, edge, touch and hive take any value on any tick -- the world is arbitrary: objects, "
-                         "lines, obstacles and the hive can appear anywhere, together or not"},
+        {"sensors-free", "obj, edge, touch, hive and near_hive take any value on any tick -- the world is arbitrary: "
+                         "objects, lines, obstacles and the hive can appear anywhere, together or not"},
+        {"hive-is-near", "hive implies near_hive -- both read the one ultrasonic distance, 50 cm below 100 cm (a "
+                         "scenario may not set them the other way round)"},
         {"battery-latched", "once batt_low holds it holds forever -- the controller latches it, because the voltage "
                             "recovers as soon as the motors stop"},
         {"work-until-rest", "once work_over holds it holds until a rest ends, and it is false on the tick after -- "
@@ -67,7 +72,7 @@ const std::vector<Assumption>& assumptions() {
         {"object-kept", "(liveness) a grasped object stays in the gripper until released -- section 4: the gripper "
                         "is designed so that the object is not lost"},
         {"frozen-world", "(livelock) a trap is a cycle of transitions that fire tick after tick while obj, edge, "
-                         "touch and hive stay constant, battery fine and work time not over -- a maneuver that "
+                         "touch, hive and near_hive stay constant, battery fine and work time not over -- a maneuver that "
                          "completes (a full backoff or turn) moves the robot and changes what it senses"},
     };
     return list;

@@ -34,6 +34,8 @@ inline constexpr std::array<Pred, 5> kTimers = {Pred::backoff_done, Pred::turn_d
 
 // Can the environment, remembering `e`, present valuation v while the chart's leaf runs `phase`?
 bool admissible(const Env& e, Phase phase, Predicates v);
+// Whether the sensor predicates can hold together: hive implies near_hive.
+bool sensors_agree(Predicates v);
 
 // What the environment remembers after a step from a leaf running `before`
 // to one running `after` under v (`fired`: a row fired).

@@ -108,7 +108,7 @@ std::string to_promela(const ChartGraph& g) {
     o << "\n/* what the environment remembers (verify/model.hpp) */\n"
       << "bool e_batt, e_work, e_reset = true, e_fresh = true, e_elapsed, e_holding;\n"
       << "/* livelock: from some tick on the world is frozen */\n"
-      << "bool frozen, f_obj, f_edge, f_touch, f_hive;\n"
+      << "bool frozen, f_obj, f_edge, f_touch, f_hive, f_near_hive;\n"
       << "/* the active child of each composite; the active leaf before and after a tick */\n";
     for (std::size_t c = 0; c < g.states.size(); ++c)
         if (g.states[c].composite) o << "byte " << m(static_cast<int>(c)) << ";\n";
@@ -167,10 +167,11 @@ std::string to_promela(const ChartGraph& g) {
 
     o << "/* choose one tick's inputs, as verify/model.cpp admits them */\n"
       << "inline choose_inputs() {\n"
-      << "  if\n  :: frozen -> obj = f_obj; edge = f_edge; touch = f_touch; hive = f_hive\n"
+      << "  if\n  :: frozen -> obj = f_obj; edge = f_edge; touch = f_touch; hive = f_hive; near_hive = f_near_hive\n"
       << "  :: else ->\n"
       << "    if :: obj = true :: obj = false fi;\n    if :: edge = true :: edge = false fi;\n"
-      << "    if :: touch = true :: touch = false fi;\n    if :: hive = true :: hive = false fi\n  fi;\n"
+      << "    if :: touch = true :: touch = false fi;\n    if :: hive = true :: hive = false fi;\n"
+      << "    if :: hive -> near_hive = true :: else -> if :: near_hive = true :: near_hive = false fi fi /* hive implies near_hive */\n  fi;\n"
       << "  if\n  :: e_batt -> batt_low = true\n  :: else -> if :: !frozen -> batt_low = true :: batt_low = false fi\n  fi;\n"
       << "  if\n  :: e_work -> work_over = true\n  :: e_reset || frozen -> work_over = false\n"
       << "  :: else -> if :: work_over = true :: work_over = false fi\n  fi;\n"
@@ -231,7 +232,7 @@ std::string to_promela(const ChartGraph& g) {
       << "#ifdef CHECK_INV_NO_BACKOFF_RESTART_BY_EDGE\n"
       << "    assert(!(fired >= 0 && IS_BACKOFF(before) && IS_BACKOFF(leaf) && edge && !FIRED_WITHOUT_EDGE));\n#endif\n"
       << "    /* the world may freeze from here on (battery fine, work time not over) */\n"
-      << "    if\n    :: !frozen && !e_batt && !e_work -> frozen = true; f_obj = obj; f_edge = edge; f_touch = touch; f_hive = hive\n"
+      << "    if\n    :: !frozen && !e_batt && !e_work -> frozen = true; f_obj = obj; f_edge = edge; f_touch = touch; f_hive = hive; f_near_hive = near_hive\n"
       << "    :: true -> skip\n    fi;\n"
       << "    /* inputs live for one tick only: forget them (a smaller state space) */\n    ";
     for (Pred p : kAllPreds) o << pred_name(p) << " = false; ";

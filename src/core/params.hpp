@@ -21,6 +21,9 @@ struct Params {
     double object_light_above = 50.0; // gripper light > 50: object found
     double edge_light_below = 30.0;   // floor light < 30: edge (black line)
     double hive_cm_below = 50.0;      // ultrasonic < 50 cm: hive
+    // forager: the hive is near (fixed: a touch there is the pile of delivered
+    // objects, not the obstacle). Must not be below hive_cm_below.
+    double near_hive_cm_below = 100.0;
     double battery_low_mv = 7000.0;   // voltage < 7000 mV: battery low
 
     // Timers (paper).

@@ -8,6 +8,7 @@ const char* pred_name(Pred p) {
     case Pred::edge: return "edge";
     case Pred::touch: return "touch";
     case Pred::hive: return "hive";
+    case Pred::near_hive: return "near_hive";
     case Pred::batt_low: return "batt_low";
     case Pred::work_over: return "work_over";
     case Pred::rest_over: return "rest_over";
@@ -35,6 +36,7 @@ Predicates sense(const Readings& r, const Clocks& c, const Params& p) {
     out.set(Pred::edge, r.floor_light < p.edge_light_below);
     out.set(Pred::touch, r.touch);
     out.set(Pred::hive, r.ultrasonic_cm < p.hive_cm_below);
+    out.set(Pred::near_hive, r.ultrasonic_cm < p.near_hive_cm_below);
     out.set(Pred::batt_low, c.battery_was_low || r.battery_mv < p.battery_low_mv);
     out.set(Pred::work_over, c.work_s >= p.work_s);
     // Phase timers only exist while their phase runs: "backoff elapsed" can

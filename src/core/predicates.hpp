@@ -17,6 +17,7 @@ enum class Pred : std::uint8_t {
     edge,         // floor light < 30: on the black line
     touch,        // bumper pressed
     hive,         // ultrasonic < 50 cm
+    near_hive,    // ultrasonic < 100 cm: the hive is near (implied by hive)
     batt_low,     // battery < 7000 mV (latched: never clears once seen)
     work_over,    // 300 s of work since start or since the last rest
     rest_over,    // resting, and 120 s of rest elapsed
@@ -25,12 +26,12 @@ enum class Pred : std::uint8_t {
     grip_done,    // grasping or releasing, and the gripper time elapsed
     follow_done,  // leaving home along the line, and exit_follow_s elapsed
 };
-inline constexpr int kPredCount = 11;
+inline constexpr int kPredCount = 12;
 
 constexpr std::uint16_t bit(Pred p) { return static_cast<std::uint16_t>(1u << static_cast<unsigned>(p)); }
 const char* pred_name(Pred p);
 inline constexpr std::array<Pred, kPredCount> kAllPreds = {
-    Pred::obj,       Pred::edge,      Pred::touch,        Pred::hive,      Pred::batt_low,
+    Pred::obj,      Pred::edge,      Pred::touch,     Pred::hive,         Pred::near_hive, Pred::batt_low,
     Pred::work_over, Pred::rest_over, Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::follow_done};
 
 // A valuation of all predicates, one bit each (plain data: copy, compare, hash).
