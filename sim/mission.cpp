@@ -1,5 +1,6 @@
 #include "sim/mission.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -48,6 +49,21 @@ bool confined(const std::deque<std::pair<double, Vec>>& recent, const Arena& are
     return in_place || at_home;
 }
 
+bool TurnBacks::tick(Phase phase, int held, Vec at, double radius, double away) {
+    const bool turned_back = phase == Phase::Backoff && before != Phase::Backoff;
+    before = phase;
+    if (held != object) {
+        object = held;
+        places.clear();
+    }
+    if (held < 0) return false;
+    for (Place& p : places) p.left = p.left || dist(p.at, at) > away;
+    if (!turned_back) return false;
+    const bool again = std::any_of(places.begin(), places.end(), [&](const Place& p) { return p.left && dist(p.at, at) < radius; });
+    places.push_back({at});
+    return again;
+}
+
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt) {
     const auto wall0 = std::chrono::steady_clock::now();
     Controller controller(make_chart(opt.chart, params.exit_home), params);
@@ -89,6 +105,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     int held_before = -1;
     bool resting_before = false;
     std::deque<std::pair<double, Vec>> recent; // (t, position) while not resting, once a second
+    TurnBacks turn_backs;
     double next_sample = 0;
     MotorCommand cmd;
     double next_control = 0;
@@ -145,6 +162,8 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             resting_before = resting;
             if (path.find("Stopped") != std::string::npos && !res.has("battery-stop"))
                 res.failures.push_back({"battery-stop", t, p.x, p.y});
+            if (turn_backs.tick(controller.clocks().phase, world.held_object(), {p.x, p.y}, opt.turn_back_radius, opt.stuck_radius) && !res.has("stuck"))
+                res.failures.push_back({"stuck", t, p.x, p.y});
             // Stuck: confined to a small region, without a delivery, while not resting.
             // Positions are sampled once a second: the check stays off the per-tick path.
             if (!resting && t >= next_sample && !res.has("stuck")) {

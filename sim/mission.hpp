@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "core/phase.hpp"
 #include "sim/arena.hpp"
 #include "sim/recording.hpp"
 #include "sim/robot.hpp"
@@ -41,6 +42,12 @@ struct MissionOptions {
     // paper's "stuck and unable to leave the home area")
     double stuck_window_s = 90;
     double stuck_radius = 4.0;
+    // stuck, too: on its way home with one object the robot is turned back
+    // (starts a backoff) within turn_back_radius (dm) of where that return was
+    // turned back before, after being farther than stuck_radius from there: it
+    // went round a loop that does not reach the hive (the home pile's Avoid
+    // Obstacle, section 4). Turn-backs in one place are the confined shape.
+    double turn_back_radius = 1.0;
     // escaped: wholly outside the line for this long. An edge follower that
     // overshoots a 2 cm line head-on swings out and back within a second;
     // leaving the area is staying out.
@@ -76,6 +83,19 @@ struct MissionResult {
 // Stuck's two shapes, over (time, position) samples of the stuck window: all
 // within `radius` of the first, or all in the home area.
 bool confined(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
+
+// The loop shape of stuck, one control tick at a time: whether this tick
+// closes a loop of turn-backs on the way home.
+struct TurnBacks {
+    struct Place {
+        Vec at;
+        bool left = false; // the robot has been farther than `away` from it since
+    };
+    int object = -1; // the object carried in this return (-1: none)
+    Phase before = Phase::Wander;
+    std::vector<Place> places; // where this return was turned back
+    bool tick(Phase phase, int held, Vec at, double radius, double away);
+};
 
 // Throws std::runtime_error if the trace cannot be written.
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt);

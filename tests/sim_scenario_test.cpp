@@ -112,7 +112,7 @@ MissionResult run_scenario(const std::string& file, const std::string& chart) {
 TEST(ScenarioOutcome, CrowdedHomeDefeatsPaperButNotFixed) {
     const MissionResult paper = run_scenario("home-crowded.toml", "paper");
     EXPECT_LT(paper.delivered, paper.objects) << "the objects at home press the bumper and turn it back";
-    EXPECT_TRUE(paper.has("escaped") || paper.has("stuck"));
+    EXPECT_TRUE(paper.has("stuck")) << "turned back by the pile, round the area, turned back there again";
     const MissionResult fixed = run_scenario("home-crowded.toml", "fixed");
     EXPECT_EQ(fixed.delivered, fixed.objects);
     EXPECT_FALSE(fixed.has("escaped"));
@@ -127,6 +127,39 @@ TEST(ScenarioOutcome, ObstacleNearTheLinePushesPaperOutButNotFixed) {
     const MissionResult fixed = run_scenario("obstacle-near-line.toml", "fixed");
     EXPECT_FALSE(fixed.has("escaped"));
     EXPECT_GE(fixed.delivered, 1);
+}
+
+// Stuck's third shape: a return turned back again where it was turned back
+// before, having been away (round the area): a loop that never reaches home.
+TEST(MissionFailures, StuckIsAReturnTurnedBackAgainWhereItWasBefore) {
+    using forager::Phase;
+    const Vec pile{1.8, -5.9};
+    auto drive = [](TurnBacks& tb, int held, Vec at) { return tb.tick(Phase::EdgeFollow, held, at, 1.0, 4.0); };
+    auto back_off = [](TurnBacks& tb, int held, Vec at) { return tb.tick(Phase::Backoff, held, at, 1.0, 4.0); };
+
+    TurnBacks lap;
+    EXPECT_FALSE(drive(lap, 3, {-5.0, -5.9}));
+    EXPECT_FALSE(back_off(lap, 3, pile)) << "the first turn-back is no loop";
+    EXPECT_FALSE(drive(lap, 3, {-8.0, 4.0})) << "round the area";
+    EXPECT_FALSE(drive(lap, 3, {1.0, -5.9}));
+    EXPECT_TRUE(back_off(lap, 3, {1.85, -5.9})) << "turned back at the pile again";
+
+    TurnBacks in_place; // backing off, turning, meeting it again a few cm on: the confined shape's business
+    EXPECT_FALSE(back_off(in_place, 3, pile));
+    EXPECT_FALSE(drive(in_place, 3, {1.6, -5.9}));
+    EXPECT_FALSE(back_off(in_place, 3, pile));
+
+    TurnBacks other; // a new object is a new return
+    EXPECT_FALSE(back_off(other, 3, pile));
+    EXPECT_FALSE(drive(other, 3, {-8.0, 4.0}));
+    EXPECT_FALSE(drive(other, -1, {-8.0, 4.0})) << "released";
+    EXPECT_FALSE(drive(other, 4, {0.0, -5.9}));
+    EXPECT_FALSE(back_off(other, 4, pile));
+
+    TurnBacks elsewhere; // turned back twice, at two places
+    EXPECT_FALSE(back_off(elsewhere, 3, pile));
+    EXPECT_FALSE(drive(elsewhere, 3, {-8.0, 4.0}));
+    EXPECT_FALSE(back_off(elsewhere, 3, {-3.0, -5.9}));
 }
 
 // Stuck has two shapes: confined to one small place, or never out of the home
