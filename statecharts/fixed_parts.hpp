@@ -83,9 +83,10 @@ struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
         Go< Avoid,      Straight,   turn_done >
     > {};
 };
-// On the way home a touch near the hive is the pile of delivered objects (they
-// lie where the robot stops, as far out as 50 cm): push on to the hive, do not
-// turn back (turned back, a return can meet the pile again and again).
+// On the way home a touch near the hive is the pile of delivered objects: they
+// lie where the robot stopped for the hive, so the next return presses them
+// just before it reads 50 cm. Push on to the hive; turned back, a return can
+// meet the pile again and again (docs/fixed-chart.md row 18).
 using in_the_way = all<touch, no<near_hive>>;
 using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<in_the_way>>, all<in_the_way, R<N::N7>>>>;
 

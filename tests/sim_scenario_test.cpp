@@ -45,6 +45,13 @@ TEST(Scenario, OutOfRangeAndNaN) {
     EXPECT_EQ(error_of("seed = -4\n"), "s.toml:1:8: seed = -4 is negative");
 }
 
+TEST(Scenario, ThresholdsThatContradictEachOther) {
+    EXPECT_EQ(error_of("\n[controller]\nwander_min_power = 60\n"),
+              "s.toml:2:1: controller: wander_min_power is above wander_max_power");
+    EXPECT_EQ(error_of("[controller]\nnear_hive_cm_below = 40\n"),
+              "s.toml:1:1: controller: near_hive_cm_below is below hive_cm_below") << "the checker assumes hive implies near_hive";
+}
+
 TEST(Scenario, ThingsOutsideTheArea) {
     EXPECT_EQ(error_of("[[object]]\nx_cm = 500\ny_cm = 0\n"), "s.toml:1:1: object: it is outside the area");
     EXPECT_EQ(error_of("[robot]\ny_cm = -80\n"), "s.toml:1:1: robot: the start position is outside the area");
