@@ -2,19 +2,6 @@
 
 namespace forager::verify {
 
-std::optional<Pred> timer_of(Phase p) {
-    switch (p) {
-    case Phase::Backoff: return Pred::backoff_done;
-    case Phase::Turn:
-    case Phase::Align: return Pred::turn_done;
-    case Phase::Grasp:
-    case Phase::Release: return Pred::grip_done;
-    case Phase::Rest: return Pred::rest_over;
-    case Phase::FollowOut: return Pred::follow_done;
-    default: return std::nullopt;
-    }
-}
-
 bool sensors_agree(Predicates v) { return !v[Pred::hive] || v[Pred::near_hive]; } // one ultrasonic, two thresholds
 
 bool admissible(const Env& e, Phase phase, Predicates v) {

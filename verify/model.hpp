@@ -26,12 +26,6 @@ struct Env {
     }
 };
 
-// The timer predicate a phase runs, if any.
-std::optional<Pred> timer_of(Phase p);
-// Every phase timer predicate.
-inline constexpr std::array<Pred, 5> kTimers = {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over,
-                                                 Pred::follow_done};
-
 // Can the environment, remembering `e`, present valuation v while the chart's leaf runs `phase`?
 bool admissible(const Env& e, Phase phase, Predicates v);
 // Whether the sensor predicates can hold together: hive implies near_hive.

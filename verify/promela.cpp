@@ -134,7 +134,7 @@ std::string to_promela(const ChartGraph& g) {
     for (std::size_t r = 0; r < g.rows.size(); ++r)
         if (facts.progress[r]) progress += (progress.empty() ? "" : " || ") + std::string("x == ") + num(static_cast<int>(r));
     o << "#define PROGRESS(x) " << (progress.empty() ? "false" : "(" + progress + ")") << "\n";
-    // Each timer and the leaves it runs in, from verify/model.cpp's timer_of.
+    // Each timer and the leaves it runs in, from core's timer_of (the table sense() uses).
     std::string timed, timer_now;
     for (Pred t : kTimers) {
         const std::string leaves = set_macro(g, [t](const StateInfo& s) { return !s.composite && timer_of(s.phase) == t; });

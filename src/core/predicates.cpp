@@ -20,6 +20,32 @@ const char* pred_name(Pred p) {
     return "?";
 }
 
+std::optional<Pred> timer_of(Phase p) {
+    switch (p) {
+    case Phase::Backoff: return Pred::backoff_done;
+    case Phase::Turn:
+    case Phase::Align: return Pred::turn_done;
+    case Phase::Grasp:
+    case Phase::Release: return Pred::grip_done;
+    case Phase::Rest: return Pred::rest_over;
+    case Phase::FollowOut: return Pred::follow_done;
+    default: return std::nullopt;
+    }
+}
+
+namespace {
+double timer_length(Pred t, const Params& p) {
+    switch (t) {
+    case Pred::backoff_done: return p.backoff_s;
+    case Pred::turn_done: return p.turn_s;
+    case Pred::grip_done: return p.grip_s;
+    case Pred::rest_over: return p.rest_s;
+    case Pred::follow_done: return p.exit_follow_s;
+    default: return 0; // not a timer
+    }
+}
+} // namespace
+
 std::string to_string(Predicates p) {
     std::string s;
     for (Pred q : kAllPreds) {
@@ -41,12 +67,7 @@ Predicates sense(const Readings& r, const Clocks& c, const Params& p) {
     out.set(Pred::work_over, c.work_s >= p.work_s);
     // Phase timers only exist while their phase runs: "backoff elapsed" can
     // never be true outside a backoff (an assumption the checker relies on).
-    out.set(Pred::rest_over, c.phase == Phase::Rest && c.phase_s >= p.rest_s);
-    out.set(Pred::backoff_done, c.phase == Phase::Backoff && c.phase_s >= p.backoff_s);
-    out.set(Pred::turn_done, (c.phase == Phase::Turn || c.phase == Phase::Align) && c.phase_s >= p.turn_s);
-    out.set(Pred::grip_done,
-            (c.phase == Phase::Grasp || c.phase == Phase::Release) && c.phase_s >= p.grip_s);
-    out.set(Pred::follow_done, c.phase == Phase::FollowOut && c.phase_s >= p.exit_follow_s);
+    if (const auto timer = timer_of(c.phase)) out.set(*timer, c.phase_s >= timer_length(*timer, p));
     return out;
 }
 

@@ -4,6 +4,7 @@
 // checker can enumerate every input combination the chart can ever receive.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/phase.hpp"
@@ -48,6 +49,14 @@ struct Predicates {
 
 // The names of the true predicates, e.g. "obj touch" ("-" when none).
 std::string to_string(Predicates p);
+
+// The phase timer predicate a phase runs, if any: sense() sets it from the
+// leaf's own timer, and only then; the checker and its Promela export assume
+// exactly this table.
+std::optional<Pred> timer_of(Phase p);
+// Every phase timer predicate.
+inline constexpr std::array<Pred, 5> kTimers = {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over,
+                                                 Pred::follow_done};
 
 // The controller's clocks as the predicates need them.
 struct Clocks {
