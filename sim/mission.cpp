@@ -39,29 +39,30 @@ std::string top_of(const std::string& path) { return path.substr(0, path.find('/
 double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
 } // namespace
 
-bool confined(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius) {
-    if (recent.empty()) return false;
+Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius) {
+    if (recent.empty()) return Confinement::None;
     bool in_place = true, at_home = true;
     for (const auto& q : recent) {
         in_place = in_place && dist(q.second, recent.front().second) < radius;
         at_home = at_home && dist(q.second, arena.hive.center) < arena.home_radius;
     }
-    return in_place || at_home;
+    return in_place ? Confinement::InPlace : at_home ? Confinement::AtHome : Confinement::None;
 }
 
-bool TurnBacks::tick(Phase phase, int held, Vec at, double radius, double away) {
+std::optional<double> TurnBacks::tick(Phase phase, int held, Vec at, double t, double radius, double away) {
     const bool turned_back = phase == Phase::Backoff && before != Phase::Backoff;
     before = phase;
     if (held != object) {
         object = held;
         places.clear();
     }
-    if (held < 0) return false;
+    if (held < 0) return std::nullopt;
     for (Place& p : places) p.left = p.left || dist(p.at, at) > away;
-    if (!turned_back) return false;
-    const bool again = std::any_of(places.begin(), places.end(), [&](const Place& p) { return p.left && dist(p.at, at) < radius; });
-    places.push_back({at});
-    return again;
+    if (!turned_back) return std::nullopt;
+    const auto again = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.left && dist(p.at, at) < radius; });
+    const std::optional<double> since = again == places.end() ? std::nullopt : std::optional<double>(again->t);
+    places.push_back({at, t});
+    return since;
 }
 
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt) {
@@ -161,9 +162,13 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
             if (!resting && resting_before && controller.clocks().phase != Phase::Stopped) ++res.work_cycles;
             resting_before = resting;
             if (path.find("Stopped") != std::string::npos && !res.has("battery-stop"))
-                res.failures.push_back({"battery-stop", t, p.x, p.y});
-            if (turn_backs.tick(controller.clocks().phase, world.held_object(), {p.x, p.y}, opt.turn_back_radius, opt.stuck_radius) && !res.has("stuck"))
-                res.failures.push_back({"stuck", t, p.x, p.y});
+                res.failures.push_back({"battery-stop", t, p.x, p.y, ""});
+            const auto loop = turn_backs.tick(controller.clocks().phase, world.held_object(), {p.x, p.y}, t, opt.turn_back_radius, opt.stuck_radius);
+            if (loop && !res.has("stuck")) {
+                char why[96];
+                std::snprintf(why, sizeof why, "turned back again where this return was turned back at %.1f s", *loop);
+                res.failures.push_back({"stuck", t, p.x, p.y, why});
+            }
             // Stuck: confined to a small region, without a delivery, while not resting.
             // Positions are sampled once a second: the check stays off the per-tick path.
             if (!resting && t >= next_sample && !res.has("stuck")) {
@@ -171,7 +176,15 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
                 recent.push_back({t, {p.x, p.y}});
                 while (recent.front().first < t - opt.stuck_window_s) recent.pop_front();
                 const bool long_enough = t - last_delivery >= opt.stuck_window_s && recent.front().first <= t - opt.stuck_window_s + 1;
-                if (long_enough && confined(recent, arena, opt.stuck_radius)) res.failures.push_back({"stuck", t, p.x, p.y});
+                const Confinement shape = long_enough ? confinement(recent, arena, opt.stuck_radius) : Confinement::None;
+                if (shape != Confinement::None) {
+                    char why[96];
+                    if (shape == Confinement::InPlace)
+                        std::snprintf(why, sizeof why, "within %.0f cm of one place since %.1f s", opt.stuck_radius * 10, recent.front().first);
+                    else
+                        std::snprintf(why, sizeof why, "never out of the home area since %.1f s", recent.front().first);
+                    res.failures.push_back({"stuck", t, p.x, p.y, why});
+                }
             }
         }
         MotorCommand applied = cmd;
@@ -186,7 +199,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         const int held = world.held_object();
         if (held >= 0 && held_before < 0) {
             res.recording.events.push_back({t, p.x, p.y, "grasp"});
-            if (home.count(held)) res.failures.push_back({"re-collected", t, p.x, p.y});
+            if (home.count(held)) res.failures.push_back({"re-collected", t, p.x, p.y, ""});
         }
         if (held < 0 && held_before >= 0) res.recording.events.push_back({t, p.x, p.y, "release"});
         if (held < 0 && held_before >= 0) {
@@ -205,7 +218,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         } else if (outside_since < 0) {
             outside_since = t;
         } else if (t - outside_since >= opt.escape_grace_s) {
-            res.failures.push_back({"escaped", outside_since, p.x, p.y});
+            res.failures.push_back({"escaped", outside_since, p.x, p.y, ""});
             break;
         }
         if (home.size() == world.object_count()) break; // mission complete

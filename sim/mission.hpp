@@ -3,6 +3,7 @@
 // Readings -> MotorCommand interface forager-ev3 uses, and the run is measured.
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,6 +62,7 @@ struct Failure {
     std::string kind; // stuck, escaped, re-collected, battery-stop
     double t = 0;
     double x = 0, y = 0;
+    std::string why; // stuck: which of its shapes, since when ("" for the others)
 };
 
 struct MissionResult {
@@ -80,21 +82,23 @@ struct MissionResult {
     bool has(const std::string& kind) const;
 };
 
-// Stuck's two shapes, over (time, position) samples of the stuck window: all
-// within `radius` of the first, or all in the home area.
-bool confined(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
+// Stuck's two confined shapes, over (time, position) samples of the stuck
+// window: all within `radius` of the first, or all in the home area.
+enum class Confinement : std::uint8_t { None, InPlace, AtHome };
+Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
 
-// The loop shape of stuck, one control tick at a time: whether this tick
-// closes a loop of turn-backs on the way home.
+// The loop shape of stuck, one control tick at a time: when this tick closes
+// a loop of turn-backs on the way home, the time of the earlier turn-back.
 struct TurnBacks {
     struct Place {
         Vec at;
+        double t = 0;
         bool left = false; // the robot has been farther than `away` from it since
     };
     int object = -1; // the object carried in this return (-1: none)
     Phase before = Phase::Wander;
     std::vector<Place> places; // where this return was turned back
-    bool tick(Phase phase, int held, Vec at, double radius, double away);
+    std::optional<double> tick(Phase phase, int held, Vec at, double t, double radius, double away);
 };
 
 // Throws std::runtime_error if the trace cannot be written.

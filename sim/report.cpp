@@ -35,6 +35,7 @@ std::string format_report(const MissionResult& r) {
         const auto& f = r.failures[i];
         std::snprintf(buf, sizeof buf, "%s%s at %.1f s (%.1f, %.1f) dm", i ? "; " : "", f.kind.c_str(), f.t, f.x, f.y);
         o << buf;
+        if (!f.why.empty()) o << " [" << f.why << "]";
     }
     std::snprintf(buf, sizeof buf, "\nsimulated %.0f s in %.3f s of wall time: %.0fx real time\n", r.sim_s, r.wall_s,
                   r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
@@ -44,7 +45,7 @@ std::string format_report(const MissionResult& r) {
 
 nlohmann::json report_json(const MissionResult& r) {
     nlohmann::json failures = nlohmann::json::array();
-    for (const auto& f : r.failures) failures.push_back({{"kind", f.kind}, {"t", f.t}, {"x_dm", f.x}, {"y_dm", f.y}});
+    for (const auto& f : r.failures) failures.push_back({{"kind", f.kind}, {"t", f.t}, {"x_dm", f.x}, {"y_dm", f.y}, {"why", f.why}});
     return {{"chart", r.chart},         {"seed", r.seed},           {"collection_s", r.collection_s},
             {"delivered", r.delivered}, {"objects", r.objects},     {"work_cycles", r.work_cycles},
             {"rests", r.rests},         {"distance_dm", r.distance_dm}, {"time_in_s", r.time_in},

@@ -119,7 +119,10 @@ MissionResult run_scenario(const std::string& file, const std::string& chart) {
 TEST(ScenarioOutcome, CrowdedHomeDefeatsPaperButNotFixed) {
     const MissionResult paper = run_scenario("home-crowded.toml", "paper");
     EXPECT_LT(paper.delivered, paper.objects) << "the objects at home press the bumper and turn it back";
-    EXPECT_TRUE(paper.has("stuck")) << "turned back by the pile, round the area, turned back there again";
+    ASSERT_TRUE(paper.has("stuck")) << "turned back by the pile, round the area, turned back there again";
+    for (const Failure& f : paper.failures) {
+        if (f.kind == "stuck") EXPECT_EQ(f.why.rfind("turned back again where this return was turned back at ", 0), 0u) << f.why;
+    }
     const MissionResult fixed = run_scenario("home-crowded.toml", "fixed");
     EXPECT_EQ(fixed.delivered, fixed.objects);
     EXPECT_FALSE(fixed.has("escaped"));
@@ -141,15 +144,19 @@ TEST(ScenarioOutcome, ObstacleNearTheLinePushesPaperOutButNotFixed) {
 TEST(MissionFailures, StuckIsAReturnTurnedBackAgainWhereItWasBefore) {
     using forager::Phase;
     const Vec pile{1.8, -5.9};
-    auto drive = [](TurnBacks& tb, int held, Vec at) { return tb.tick(Phase::EdgeFollow, held, at, 1.0, 4.0); };
-    auto back_off = [](TurnBacks& tb, int held, Vec at) { return tb.tick(Phase::Backoff, held, at, 1.0, 4.0); };
+    double t = 0;
+    auto drive = [&](TurnBacks& tb, int held, Vec at) { return tb.tick(Phase::EdgeFollow, held, at, t += 5, 1.0, 4.0); };
+    auto back_off = [&](TurnBacks& tb, int held, Vec at) { return tb.tick(Phase::Backoff, held, at, t += 5, 1.0, 4.0); };
 
     TurnBacks lap;
     EXPECT_FALSE(drive(lap, 3, {-5.0, -5.9}));
     EXPECT_FALSE(back_off(lap, 3, pile)) << "the first turn-back is no loop";
+    const double first = t;
     EXPECT_FALSE(drive(lap, 3, {-8.0, 4.0})) << "round the area";
     EXPECT_FALSE(drive(lap, 3, {1.0, -5.9}));
-    EXPECT_TRUE(back_off(lap, 3, {1.85, -5.9})) << "turned back at the pile again";
+    const auto again = back_off(lap, 3, {1.85, -5.9});
+    ASSERT_TRUE(again) << "turned back at the pile again";
+    EXPECT_EQ(*again, first) << "since the first turn-back there";
 
     TurnBacks in_place; // backing off, turning, meeting it again a few cm on: the confined shape's business
     EXPECT_FALSE(back_off(in_place, 3, pile));
@@ -180,8 +187,8 @@ TEST(MissionFailures, StuckIsOnePlaceOrNeverLeavingHome) {
         roaming_home.push_back({t, {8.7 - 6.5 * (i % 2), -5.7 + 0.5 * (i % 3)}}); // 6.5 dm swings, at home
         leaving.push_back({t, {8.7 - 0.1 * i, -5.7}});                             // 9 dm along the bottom: out of home
     }
-    EXPECT_TRUE(confined(in_place, a, 4.0));
-    EXPECT_TRUE(confined(roaming_home, a, 4.0));
-    EXPECT_FALSE(confined(leaving, a, 4.0));
-    EXPECT_FALSE(confined({}, a, 4.0));
+    EXPECT_EQ(confinement(in_place, a, 4.0), Confinement::InPlace);
+    EXPECT_EQ(confinement(roaming_home, a, 4.0), Confinement::AtHome);
+    EXPECT_EQ(confinement(leaving, a, 4.0), Confinement::None);
+    EXPECT_EQ(confinement({}, a, 4.0), Confinement::None);
 }
