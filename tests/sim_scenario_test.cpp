@@ -121,7 +121,9 @@ TEST(ScenarioOutcome, CrowdedHomeDefeatsPaperButNotFixed) {
     EXPECT_LT(paper.delivered, paper.objects) << "the objects at home press the bumper and turn it back";
     ASSERT_TRUE(paper.has("stuck")) << "turned back by the pile, round the area, turned back there again";
     for (const Failure& f : paper.failures) {
-        if (f.kind == "stuck") EXPECT_EQ(f.why.rfind("turned back again where this return was turned back at ", 0), 0u) << f.why;
+        if (f.kind == "stuck") {
+            EXPECT_EQ(f.why.rfind("turned back again where this return was turned back at ", 0), 0u) << f.why;
+        }
     }
     const MissionResult fixed = run_scenario("home-crowded.toml", "fixed");
     EXPECT_EQ(fixed.delivered, fixed.objects);
