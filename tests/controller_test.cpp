@@ -208,32 +208,34 @@ TEST(FixedChart, MeetingTheLineTurnsLeftForOneSecondBeforeFollowingIt) {
     EXPECT_EQ(d.c.state_path(), "Return/EdgeFollow");
 }
 
-TEST(FixedChart, ATouchNearTheHiveOnTheWayHomeIsThePileAndDoesNotTurnItBack) {
-    // Delivered objects lie where the robot stopped, as far out as 50 cm: the
-    // next return presses them before it sees the hive (docs/fixed-chart.md row 18).
-    Drive d("fixed");
+namespace {
+// Grasp an object, run straight to the line, and follow it home (within
+// `to_follow_s` of meeting the line: fixed aligns for 1 s first).
+void carry_to_the_line(Drive& d, double to_follow_s) {
     d.run(1.0, field());
     ASSERT_TRUE(d.until("Grasp", field().object()));
     ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
-    ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), 1.2));
+    ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), to_follow_s));
+}
+} // namespace
+
+TEST(FixedChart, ATouchNearTheHiveOnTheWayHomeIsThePileAndDoesNotTurnItBack) {
+    // Delivered objects lie where the robot stopped for the hive: the next
+    // return presses them just before it sees the hive (docs/fixed-chart.md row 18).
+    Drive d("fixed");
+    ASSERT_NO_FATAL_FAILURE(carry_to_the_line(d, 1.2));
     d.run(2.0, field().object().near_hive().touch());
     EXPECT_EQ(d.c.state_path(), "Return/EdgeFollow") << "pushes on along the line";
     ASSERT_TRUE(d.until("Release", field().object().hive().touch(), 0.1));
     // Away from the hive a touch is still the obstacle.
     Drive e("fixed");
-    e.run(1.0, field());
-    ASSERT_TRUE(e.until("Grasp", field().object()));
-    ASSERT_TRUE(e.until("Return/Straight", field().object(), 2.0));
-    ASSERT_TRUE(e.until("Return/EdgeFollow", field().object().line(), 1.2));
+    ASSERT_NO_FATAL_FAILURE(carry_to_the_line(e, 1.2));
     ASSERT_TRUE(e.until("Return/AvoidObstacle/Backoff", field().object().touch(), 0.1));
 }
 
 TEST(PaperChart, ATouchNearTheHiveOnTheWayHomeTurnsItBack) {
     Drive d("paper");
-    d.run(1.0, field());
-    ASSERT_TRUE(d.until("Grasp", field().object()));
-    ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
-    ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), 0.1));
+    ASSERT_NO_FATAL_FAILURE(carry_to_the_line(d, 0.1));
     ASSERT_TRUE(d.until("Return/Avoid/Backoff", field().object().near_hive().touch(), 0.1)) << "the pile is the obstacle";
 }
 
