@@ -16,9 +16,10 @@ constexpr const char* kBattery = "power_supply/lego-ev3-battery";
 
 std::string where(const Device& d) { return d.driver + " on " + d.port + ", " + d.cls + "/" + d.name; }
 
-// A failed access while running: the device folder gone means unplugged.
+// A failed access while running: the attribute or the device folder gone means
+// unplugged (the folder can outlive its files for a moment while it goes).
 [[noreturn]] void fault(const char* role, const Device& d, const SysfsError& e) {
-    if (!is_dir(d.dir)) throw HardwareFault(std::string(role) + " (" + where(d) + ") vanished");
+    if (e.gone() || !is_dir(d.dir)) throw HardwareFault(std::string(role) + " (" + where(d) + ") vanished");
     throw HardwareFault(std::string(role) + " (" + where(d) + "): " + e.what());
 }
 

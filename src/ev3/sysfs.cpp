@@ -9,12 +9,15 @@
 
 namespace forager::ev3 {
 namespace {
-std::string errno_text() { return std::strerror(errno); }
+// Throws for the errno of the call that just failed (read before anything can change it).
+[[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
+    throw SysfsError(path, what + ": " + std::strerror(err), err);
+}
 } // namespace
 
 std::string read_attr(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw SysfsError(path, "cannot open: " + errno_text());
+    if (fd < 0) fail(path, "cannot open", errno);
     // Attributes are short; sysfs hands out at most a page per read.
     char buf[4096];
     std::string text;
@@ -22,9 +25,9 @@ std::string read_attr(const std::string& path) {
         const ssize_t n = ::read(fd, buf, sizeof buf);
         if (n < 0) {
             if (errno == EINTR) continue;
-            const std::string why = errno_text();
+            const int err = errno;
             ::close(fd);
-            throw SysfsError(path, "cannot read: " + why);
+            fail(path, "cannot read", err);
         }
         if (n == 0) break;
         text.append(buf, static_cast<std::size_t>(n));
@@ -46,16 +49,20 @@ long read_long(const std::string& path) {
 
 void write_attr(const std::string& path, std::string_view value) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-    if (fd < 0) throw SysfsError(path, "cannot open for writing: " + errno_text());
+    if (fd < 0) fail(path, "cannot open for writing", errno);
     ssize_t n;
     do n = ::write(fd, value.data(), value.size());
     while (n < 0 && errno == EINTR);
-    const std::string why = n < 0 ? errno_text() : "short write";
+    const int write_err = n < 0 ? errno : 0;
     const bool ok = n == static_cast<ssize_t>(value.size());
     // sysfs may report a rejected value only at close.
-    if (::close(fd) != 0 && ok) throw SysfsError(path, "cannot write '" + std::string(value) + "': " + errno_text());
-    if (!ok) throw SysfsError(path, "cannot write '" + std::string(value) + "': " + why);
+    const int close_err = ::close(fd) != 0 ? errno : 0;
+    if (close_err != 0 && ok) fail(path, "cannot write '" + std::string(value) + "'", close_err);
+    if (n < 0) fail(path, "cannot write '" + std::string(value) + "'", write_err);
+    if (!ok) throw SysfsError(path, "cannot write '" + std::string(value) + "': short write");
 }
+
+bool SysfsError::gone() const { return err == ENOENT || err == ENODEV; }
 
 bool is_dir(const std::string& path) {
     struct stat st {};

@@ -9,11 +9,15 @@
 
 namespace forager::ev3 {
 
-// A failed access; what() names the file and the reason.
+// A failed access; what() names the file and the reason. `err` is the errno
+// of the failed call (0 for a bad value): ENOENT or ENODEV means the attribute
+// is gone, as when its device is unplugged.
 struct SysfsError : std::runtime_error {
-    SysfsError(const std::string& file, const std::string& why)
-        : std::runtime_error(file + ": " + why), path(file) {}
+    SysfsError(const std::string& file, const std::string& why, int error = 0)
+        : std::runtime_error(file + ": " + why), path(file), err(error) {}
     std::string path;
+    int err;
+    bool gone() const;
 };
 
 // The attribute's text without its trailing newline. Throws SysfsError.

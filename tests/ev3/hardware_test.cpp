@@ -318,6 +318,17 @@ TEST_F(Ev3Tree, DriveWritesDutyAndStopStopsEveryMotorThatIsLeft) {
     } catch (const HardwareFault& e) {
         EXPECT_STREQ(e.what(), "right wheel (lego-ev3-l-motor on outB, tacho-motor/motor0) vanished");
     }
+    // Caught half-way through going (`rm -rf` in ev3.unplug; the kernel's own
+    // removal is atomic): the attribute gone, its folder not yet.
+    fs::remove(root / "tacho-motor/motor2/duty_cycle_sp");
+    ASSERT_TRUE(fs::is_directory(root / "tacho-motor/motor2"));
+    try {
+        drive_brick(b, {35, -20, 0});
+        FAIL();
+    } catch (const HardwareFault& e) {
+        EXPECT_STREQ(e.what(), "left wheel (lego-ev3-l-motor on outA, tacho-motor/motor2) vanished");
+    }
+    spit(root / "tacho-motor/motor2/duty_cycle_sp", "");
     const std::vector<std::string> failed = stop_brick(b);
     ASSERT_EQ(failed.size(), 1u);
     EXPECT_EQ(failed[0].find("right wheel (lego-ev3-l-motor on outB"), 0u);
