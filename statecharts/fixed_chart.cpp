@@ -21,13 +21,15 @@ struct Fixed_ : Machine<Fixed_<Exit>> {
         Go< Search,    Night,      all<work_over, R<N::N3>, no<batt_low>> >,
         Go< Search,    BatteryLow, all<batt_low, R<N::N3>> >,
         Go< Grasp,     Return,     all<grip_done, obj, R<N::fixed::N5>, no<batt_low>> >,
-        // closed on nothing: open the gripper again, back away, search on
-        Go< Grasp,     Release,    all<grip_done, no<obj>, no<batt_low>> >,
+        // closed on nothing: open the gripper again and search on from here
+        Go< Grasp,     Reopen,     all<grip_done, no<obj>, no<batt_low>> >,
         Go< Grasp,     BatteryLow, all<batt_low, R<N::N3>> >,
         Go< Return,    Release,    all<hive, no<batt_low>> >,
         // object lost on the way: open the (empty) gripper before searching on
-        Go< Return,    Release,    all<no<hive>, R<N::fixed::N6>> >,
+        Go< Return,    Reopen,     all<no<hive>, R<N::fixed::N6>> >,
         Go< Return,    BatteryLow, all<batt_low, R<N::N3>> >,
+        Go< Reopen,    Search,     all<grip_done, no<batt_low>> >,
+        Go< Reopen,    BatteryLow, all<batt_low, R<N::N3>> >,
         Go< Release,   ExitHome,   all<grip_done, R<N::fixed::N7>, no<batt_low>> >,
         Go< Release,   Night,      all<grip_done, work_over, R<N::N3>, no<batt_low>> >,
         Go< Release,   BatteryLow, all<batt_low, R<N::N3>> >,

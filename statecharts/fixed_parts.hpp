@@ -16,16 +16,22 @@ using obstacle = all<touch, no<hive>>;
 // behaviors): backing away from the line, the line itself must not end the
 // backoff; backing away from an obstacle, a line behind the robot must.
 // `Extra...`: conjuncts added while searching (battery low leaves at once).
+// A backoff that ends with the line still under the sensor ran along the line
+// (or back over it): the turn from there is away from that same line, and
+// backing off again at once would only run on along it (row 20).
+struct TurnOnLine : Leaf<Phase::Turn> { static constexpr const char* name = "TurnOnLine"; };
 template <class... Extra>
 struct AvoidEdges_ : Machine<AvoidEdges_<Extra...>> {
     static constexpr const char* name = "AvoidEdges";
     using initial_state = Backoff;
     struct transition_table : boost::mpl::vector<
-        //  source    target   guard
-        Go< Backoff,  Turn,    all<backoff_done, Extra...> >,
+        //  source      target      guard
+        Go< Backoff,    Turn,       all<backoff_done, no<edge>, Extra...> >,
+        Go< Backoff,    TurnOnLine, all<backoff_done, edge, Extra...> >,
         // a turn that brings the line under the (front) sensor backs off from it
         // again instead of turning the sensor out past the line
-        Go< Turn,     Backoff, all<any<edge, obstacle>, Extra...> >
+        Go< Turn,       Backoff,    all<any<edge, obstacle>, Extra...> >,
+        Go< TurnOnLine, Backoff,    all<obstacle, no<edge>, Extra...> >
     > {};
 };
 
@@ -89,6 +95,14 @@ struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
 // meet the pile again and again (docs/fixed-chart.md row 18).
 using in_the_way = all<touch, no<near_hive>>;
 using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<in_the_way>>, all<in_the_way, R<N::N7>>>>;
+
+// The gripper opened away from the hive (closed on nothing, or the object was
+// lost on the way home): search on from where it stands. The backoff and turn
+// out of home, run here, backed blindly over the line (row 19).
+struct Reopen : Leaf<Phase::Release> {
+    static constexpr const char* name = "Reopen";
+    static constexpr Mission mission = Mission::CollectObject;
+};
 
 using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;

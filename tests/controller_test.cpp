@@ -248,6 +248,45 @@ TEST(FixedChart, ATurnThatMeetsTheLineBacksOffAgain) {
     EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "the sensor is not turned out past the line";
 }
 
+TEST(FixedChart, ABackoffThatEndsOnTheLineTurnsAwayFromItWithoutBackingOffAgain) {
+    // Backing along the line, the sensor never leaves it: the turn is from
+    // that line, and another backoff would only run on along it.
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 3.1));
+    EXPECT_NEAR(d.time_in("Search/AvoidEdges/TurnOnLine", field().line()), 1.0, 0.05) << "the whole turn, on the line";
+    EXPECT_EQ(d.c.state_path(), "Search/Wander");
+    d.tick(field().line());
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "the line still under the sensor: away from it again";
+    EXPECT_TRUE(contains_in_order(d.visited, {"Search/AvoidEdges/Backoff", "Search/AvoidEdges/TurnOnLine",
+                                              "Search/Wander", "Search/AvoidEdges/Backoff"}))
+        << joined(d.visited);
+}
+
+TEST(FixedChart, AGripperClosedOnNothingOpensAndSearchesOnWhereItIs) {
+    // No backoff: backing blindly from where an object was seen took the
+    // robot over the line (docs/fixed-chart.md row 19).
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Grasp", field().object(), 0.1));
+    ASSERT_TRUE(d.until("Reopen", field(), 1.1));
+    d.run(0.1, field());
+    EXPECT_EQ(d.last, (MotorCommand{0, 0, -50})) << "the gripper opens, the wheels stand";
+    ASSERT_TRUE(d.until("Search/Wander", field(), 1.0));
+    EXPECT_TRUE(contains_in_order(d.visited, {"Search/Wander", "Grasp", "Reopen", "Search/Wander"})) << joined(d.visited);
+}
+
+TEST(FixedChart, AnObjectLostOnTheWayHomeIsLetGoWhereItWasLost) {
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
+    d.run(0.5, field().object());
+    ASSERT_TRUE(d.until("Reopen", field(), 0.1));
+    ASSERT_TRUE(d.until("Search/Wander", field(), 1.1));
+    EXPECT_TRUE(contains_in_order(d.visited, {"Grasp", "Return/Straight", "Reopen", "Search/Wander"})) << joined(d.visited);
+}
+
 TEST(FixedChart, ATouchAtHomeWhileWanderingBacksOffOnce) {
     // Pressing the hive itself must not pin the robot against it.
     Drive d("fixed");

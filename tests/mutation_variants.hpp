@@ -33,10 +33,12 @@ inline bool has(const std::vector<std::string>& v, const std::string& s) { retur
     Go<Search, Night, all<work_over, R<N::N3>, no<batt_low>>>,                             \
         Go<Search, BatteryLow, all<batt_low, R<N::N3>>>,                                   \
         Go<Grasp, Return, all<grip_done, obj, R<N::fixed::N5>, no<batt_low>>>,             \
-        Go<Grasp, Release, all<grip_done, no<obj>, no<batt_low>>>,                         \
+        Go<Grasp, Reopen, all<grip_done, no<obj>, no<batt_low>>>,                          \
         Go<Grasp, BatteryLow, all<batt_low, R<N::N3>>>,                                    \
-        Go<Return, Release, all<no<hive>, R<N::fixed::N6>>>,                               \
+        Go<Return, Reopen, all<no<hive>, R<N::fixed::N6>>>,                                \
         Go<Return, BatteryLow, all<batt_low, R<N::N3>>>,                                   \
+        Go<Reopen, Search, all<grip_done, no<batt_low>>>,                                  \
+        Go<Reopen, BatteryLow, all<batt_low, R<N::N3>>>,                                   \
         Go<Release, Night, all<grip_done, work_over, R<N::N3>, no<batt_low>>>,             \
         Go<Release, BatteryLow, all<batt_low, R<N::N3>>>,                                  \
         Go<ExitHome, Search, all<turn_done, R<N::fixed::N4>>>,                             \
