@@ -141,6 +141,27 @@ TEST(ScenarioOutcome, ObstacleNearTheLinePushesPaperOutButNotFixed) {
     EXPECT_GE(fixed.delivered, 1);
 }
 
+// The default mission over 20 seeds: the paper's second failure is common with
+// `paper` and rare with `fixed`, which delivers more (measured: fixed 136
+// objects and 1 escape, paper 118 and 10; docs/sweeps.md has 200 and 1000).
+TEST(ScenarioOutcome, DefaultMissionsFixedDeliversMoreAndLeavesTheAreaFarLessOftenThanPaper) {
+    int delivered[2] = {0, 0}, escaped[2] = {0, 0};
+    const char* charts[2] = {"fixed", "paper"};
+    for (int c = 0; c < 2; ++c) {
+        for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+            const Scenario sc = default_scenario(seed);
+            MissionOptions opt;
+            opt.chart = charts[c];
+            const MissionResult r = run_mission(sc.arena, sc.params, sc.robot, opt);
+            delivered[c] += r.delivered;
+            escaped[c] += r.has("escaped") ? 1 : 0;
+        }
+    }
+    EXPECT_GT(delivered[0], delivered[1]);
+    EXPECT_GE(escaped[1], 5) << "paper leaves the area in a quarter of missions or more";
+    EXPECT_LE(4 * escaped[0], escaped[1]) << "fixed: " << escaped[0] << " escapes, paper: " << escaped[1];
+}
+
 // Stuck's third shape: a return turned back again where it was turned back
 // before, having been away (round the area): a loop that never reaches home.
 TEST(MissionFailures, StuckIsAReturnTurnedBackAgainWhereItWasBefore) {
