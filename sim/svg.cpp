@@ -1,7 +1,6 @@
 #include "sim/svg.hpp"
 
 #include <cstdio>
-#include <map>
 #include <sstream>
 
 namespace forager::sim {
@@ -22,12 +21,21 @@ std::string num(double v) {
 }
 } // namespace
 
+namespace {
+// Every top-level state of either chart, in the legend's order.
+struct StateColour {
+    const char* state;
+    const char* colour;
+};
+constexpr StateColour kStateColours[] = {
+    {"Search", "#1f77b4"},   {"Grasp", "#ff7f0e"}, {"Return", "#2ca02c"},     {"Release", "#d62728"},
+    {"Reopen", "#bcbd22"},   {"ExitHome", "#9467bd"}, {"Night", "#8c564b"}, {"BatteryLow", "#e377c2"}};
+} // namespace
+
 const char* state_colour(const std::string& top) {
-    static const std::map<std::string, const char*> colours = {
-        {"Search", "#1f77b4"}, {"Grasp", "#ff7f0e"},  {"Return", "#2ca02c"},    {"Release", "#d62728"},
-        {"ExitHome", "#9467bd"}, {"Night", "#8c564b"}, {"BatteryLow", "#e377c2"}};
-    const auto it = colours.find(top);
-    return it == colours.end() ? "#7f7f7f" : it->second;
+    for (const StateColour& sc : kStateColours)
+        if (top == sc.state) return sc.colour;
+    return "#7f7f7f";
 }
 
 std::string mission_svg(const Recording& rec) {
@@ -92,13 +100,16 @@ std::string mission_svg(const Recording& rec) {
               << e.kind << " " << num(e.t) << " s</text>\n";
         }
     }
-    // Legend.
+    // Legend: the top-level states this mission was in.
     double lx = 10;
     const double ly = c.h - 18;
-    for (const char* s : {"Search", "Grasp", "Return", "Release", "ExitHome", "Night", "BatteryLow"}) {
-        o << "<rect x=\"" << num(lx) << "\" y=\"" << num(ly - 9) << "\" width=\"18\" height=\"4\" fill=\"" << state_colour(s)
-          << "\"/><text x=\"" << num(lx + 22) << "\" y=\"" << num(ly - 4) << "\">" << s << "</text>\n";
-        lx += 100;
+    for (const StateColour& sc : kStateColours) {
+        bool seen = false;
+        for (const std::string& path : rec.states) seen = seen || top_state(path) == sc.state;
+        if (!seen) continue;
+        o << "<rect x=\"" << num(lx) << "\" y=\"" << num(ly - 9) << "\" width=\"18\" height=\"4\" fill=\"" << sc.colour
+          << "\"/><text x=\"" << num(lx + 22) << "\" y=\"" << num(ly - 4) << "\">" << sc.state << "</text>\n";
+        lx += 95;
     }
     o << "<text x=\"10\" y=\"16\">" << rec.title << "</text>\n</svg>\n";
     return o.str();
