@@ -25,6 +25,7 @@ struct Grasp : Leaf<Phase::Grasp> {
 struct Release : Leaf<Phase::Release> {
     static constexpr const char* name = "Release";
     static constexpr Mission mission = Mission::CollectObject;
+    static constexpr bool delivers = true; // at the hive (fixed's Reopen opens the gripper elsewhere)
 };
 
 // Getting out of the home area (the paper's final strategy): back off, then

@@ -28,6 +28,7 @@ struct StateInfo {
     Phase phase = Phase::Wander;              // leaf: what it does
     Mission mission = Mission::Search;        // the advanced behavior it belongs to
     bool heads_home = false;                  // a way home (Scan for Hive): Return
+    bool delivers = false;                    // leaf: the release at the hive (not a gripper opened elsewhere)
 };
 
 struct RowInfo {

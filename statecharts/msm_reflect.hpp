@@ -25,6 +25,8 @@ template <class S, class = void> struct phase_of { static constexpr Phase value 
 template <class S> struct phase_of<S, std::void_t<decltype(S::phase)>> { static constexpr Phase value = S::phase; };
 template <class S, class = void> struct heads_home : std::false_type {};
 template <class S> struct heads_home<S, std::void_t<decltype(S::heads_home)>> : std::bool_constant<S::heads_home> {};
+template <class S, class = void> struct delivers : std::false_type {};
+template <class S> struct delivers<S, std::void_t<decltype(S::delivers)>> : std::bool_constant<S::delivers> {};
 template <class S, class = void> struct has_mission : std::false_type {};
 template <class S> struct has_mission<S, std::void_t<decltype(S::mission)>> : std::true_type {};
 
@@ -42,6 +44,7 @@ int add_state(ChartGraph& g, int parent) {
     s.composite = is_composite<S>;
     s.phase = phase_of<S>::value;
     s.heads_home = heads_home<S>::value;
+    s.delivers = delivers<S>::value;
     // A top-level state names its advanced behavior; everything inside it
     // belongs to that behavior (Return is Collect Object at the top level but
     // Return to Hive inside Night).

@@ -433,9 +433,9 @@ Report check_chart(const Chart& chart) {
     for (auto& inv : check_invariants(c)) r.checks.push_back(std::move(inv));
     r.checks.push_back(liveness(
         c, "live.grasp-released", "with the battery fine, an object grasped is eventually released at the hive",
-        [&](const Node& n) { return n.env.holding && facts.phase(n.leaf) != Phase::Release; },
+        [&](const Node& n) { return n.env.holding && !facts.g.states[static_cast<std::size_t>(n.leaf)].delivers; },
         [](const Edge& e) { return e.v[Pred::obj] && !e.v[Pred::batt_low]; },
-        [&](const Edge& e) { return c.phase_at(e.to) == Phase::Release && e.v[Pred::hive]; },
+        [&](const Edge& e) { return facts.g.states[static_cast<std::size_t>(c.node(e.to).leaf)].delivers && e.v[Pred::hive]; },
         "the object is never released at the hive"));
     r.checks.push_back(liveness(
         c, "live.battery-stops-home", "low battery eventually ends stopped at home",

@@ -92,8 +92,12 @@ ChartFacts::ChartFacts(const ChartGraph& graph) : g(graph) {
     progress.assign(g.rows.size(), false);
     for (std::size_t r = 0; r < g.rows.size(); ++r) {
         const auto& row = g.rows[r];
-        const bool delivers = phase(entry_leaf[static_cast<std::size_t>(row.target)]) == Phase::Release;
-        const bool sets_out = mission(row.target) == Mission::Search && mission(row.source) != Mission::Search;
+        const bool delivers = g.states[static_cast<std::size_t>(entry_leaf[static_cast<std::size_t>(row.target)])].delivers;
+        // Out of home to search: from the exit or after the rest, not from a
+        // grasp or a return given up (a frozen cycle through those is a trap).
+        const Mission from = mission(row.source);
+        const bool sets_out =
+            mission(row.target) == Mission::Search && (from == Mission::ExitHome || from == Mission::ReturnToHive);
         progress[r] = delivers || sets_out;
     }
 }

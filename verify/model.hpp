@@ -49,7 +49,7 @@ struct ChartFacts {
     std::vector<std::vector<std::vector<int>>> rows_by_level;
     std::vector<bool> heads_home;  // [state]: it or an enclosing state is a way home
     std::vector<int> entry_leaf;   // [state]: the leaf entering it starts in
-    std::vector<bool> progress;    // [row]: leaves home to search, or starts a delivery
+    std::vector<bool> progress;    // [row]: leaves home to search (from ExitHome or Night), or starts a delivery (into Release)
 
     Phase phase(int state) const { return g.states[static_cast<std::size_t>(state)].phase; }
     Mission mission(int state) const { return g.states[static_cast<std::size_t>(state)].mission; }
