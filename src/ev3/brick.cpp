@@ -16,8 +16,10 @@ constexpr const char* kBattery = "power_supply/lego-ev3-battery";
 
 std::string where(const Device& d) { return d.driver + " on " + d.port + ", " + d.cls + "/" + d.name; }
 
-// A failed access while running: the attribute or the device folder gone means
-// unplugged (the folder can outlive its files for a moment while it goes).
+// A failed access after discovery: the attribute or the device folder gone
+// means unplugged. The kernel removes an unplugged device's folder at once (an
+// attribute still open then fails with ENODEV); a folder removed file by file,
+// as `rm -rf` does in tests, outlives its files for a moment.
 [[noreturn]] void fault(const char* role, const Device& d, const SysfsError& e) {
     if (e.gone() || !is_dir(d.dir)) throw HardwareFault(std::string(role) + " (" + where(d) + ") vanished");
     throw HardwareFault(std::string(role) + " (" + where(d) + "): " + e.what());
@@ -144,7 +146,7 @@ Readings read_brick(const Brick& b) {
     try {
         uv = read_long(b.voltage_path);
     } catch (const SysfsError& e) {
-        if (!is_dir(b.battery)) throw HardwareFault("battery (" + b.battery + ") vanished");
+        if (e.gone() || !is_dir(b.battery)) throw HardwareFault("battery (" + b.battery + ") vanished");
         throw HardwareFault(std::string("battery: ") + e.what());
     }
     // voltage_now is in microvolts; an EV3 runs on 6 AA cells or a 7.4 V pack.

@@ -58,7 +58,7 @@ Brick find_brick(const std::string& root, const PortConfig& ports);
 void start_brick(Brick& b);
 
 // One reading of every sensor. Throws HardwareFault naming the device and
-// the attribute (its folder gone: "vanished").
+// the attribute ("vanished" when the attribute or its device folder is gone).
 Readings read_brick(const Brick& b);
 
 // Writes each motor's duty cycle (-100..100; the gripper's sign is closing).

@@ -9,7 +9,8 @@
 
 namespace forager::ev3 {
 namespace {
-// Throws for the errno of the call that just failed (read before anything can change it).
+// Throws for `err`, the errno of the call that failed, read by the caller
+// before anything else can change it.
 [[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
     throw SysfsError(path, what + ": " + std::strerror(err), err);
 }
@@ -17,7 +18,10 @@ namespace {
 
 std::string read_attr(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) fail(path, "cannot open", errno);
+    if (fd < 0) {
+        const int err = errno;
+        fail(path, "cannot open", err);
+    }
     // Attributes are short; sysfs hands out at most a page per read.
     char buf[4096];
     std::string text;
@@ -49,7 +53,10 @@ long read_long(const std::string& path) {
 
 void write_attr(const std::string& path, std::string_view value) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-    if (fd < 0) fail(path, "cannot open for writing", errno);
+    if (fd < 0) {
+        const int err = errno;
+        fail(path, "cannot open for writing", err);
+    }
     ssize_t n;
     do n = ::write(fd, value.data(), value.size());
     while (n < 0 && errno == EINTR);

@@ -293,6 +293,13 @@ TEST_F(Ev3Tree, BadOrVanishedSensorIsAFaultNamingIt) {
     spit(root / "lego-sensor/sensor0/value0", "50\n");
     spit(root / "power_supply/lego-ev3-battery/voltage_now", "lots\n");
     EXPECT_THROW(read_brick(b), HardwareFault);
+    fs::remove(root / "power_supply/lego-ev3-battery/voltage_now");
+    try {
+        read_brick(b);
+        FAIL();
+    } catch (const HardwareFault& e) {
+        EXPECT_EQ(std::string(e.what()), "battery (" + (root / "power_supply/lego-ev3-battery").string() + ") vanished");
+    }
     spit(root / "power_supply/lego-ev3-battery/voltage_now", "7000000\n");
     fs::remove_all(root / "lego-sensor/sensor1");
     try {
@@ -318,8 +325,8 @@ TEST_F(Ev3Tree, DriveWritesDutyAndStopStopsEveryMotorThatIsLeft) {
     } catch (const HardwareFault& e) {
         EXPECT_STREQ(e.what(), "right wheel (lego-ev3-l-motor on outB, tacho-motor/motor0) vanished");
     }
-    // Caught half-way through going (`rm -rf` in ev3.unplug; the kernel's own
-    // removal is atomic): the attribute gone, its folder not yet.
+    // Caught half-way through going, as `rm -rf` in ev3.unplug leaves it: the
+    // attribute gone, its folder not yet.
     fs::remove(root / "tacho-motor/motor2/duty_cycle_sp");
     ASSERT_TRUE(fs::is_directory(root / "tacho-motor/motor2"));
     try {
