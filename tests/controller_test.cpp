@@ -264,6 +264,19 @@ TEST(FixedChart, ABackoffThatEndsOnTheLineTurnsAwayFromItWithoutBackingOffAgain)
         << joined(d.visited);
 }
 
+TEST(FixedChart, TurningOnTheLineAnObstacleBacksOffOnlyOnceTheSensorIsOffTheLine) {
+    // As row 12: backing off from an obstacle while on the line would carry the
+    // robot over it.
+    Drive d("fixed");
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 3.1));
+    d.run(0.2, field().line().touch());
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/TurnOnLine") << "a touch on the line: the turn goes on";
+    d.tick(field().touch());
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "off the line, the obstacle is backed away from";
+}
+
 TEST(FixedChart, AGripperClosedOnNothingOpensAndSearchesOnWhereItIs) {
     // No backoff: backing blindly from where an object was seen took the
     // robot over the line (docs/fixed-chart.md row 19).
