@@ -248,13 +248,21 @@ TEST(FixedChart, ATurnThatMeetsTheLineBacksOffAgain) {
     EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "the sensor is not turned out past the line";
 }
 
+namespace {
+// Meet the line and back off with it under the sensor all the way (backing
+// along it): the backoff ends on the line, in TurnOnLine.
+void back_off_along_the_line(Drive& d) {
+    d.run(1.0, field());
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 3.1));
+}
+} // namespace
+
 TEST(FixedChart, ABackoffThatEndsOnTheLineTurnsAwayFromItWithoutBackingOffAgain) {
     // Backing along the line, the sensor never leaves it: the turn is from
     // that line, and another backoff would only run on along it.
     Drive d("fixed");
-    d.run(1.0, field());
-    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
-    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 3.1));
+    ASSERT_NO_FATAL_FAILURE(back_off_along_the_line(d));
     EXPECT_NEAR(d.time_in("Search/AvoidEdges/TurnOnLine", field().line()), 1.0, 0.05) << "the whole turn, on the line";
     EXPECT_EQ(d.c.state_path(), "Search/Wander");
     d.tick(field().line());
@@ -268,9 +276,7 @@ TEST(FixedChart, TurningOnTheLineAnObstacleBacksOffOnlyOnceTheSensorIsOffTheLine
     // As row 12: backing off from an obstacle while on the line would carry the
     // robot over it.
     Drive d("fixed");
-    d.run(1.0, field());
-    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
-    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 3.1));
+    ASSERT_NO_FATAL_FAILURE(back_off_along_the_line(d));
     d.run(0.2, field().line().touch());
     EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/TurnOnLine") << "a touch on the line: the turn goes on";
     d.tick(field().touch());
