@@ -19,9 +19,7 @@ std::string num(double v) {
     std::snprintf(b, sizeof b, "%.1f", v);
     return b;
 }
-} // namespace
 
-namespace {
 // Every top-level state of either chart, in the legend's order.
 struct StateColour {
     const char* state;

@@ -12,14 +12,15 @@ template <class Neg> using R = Ref<Neg>;
 // Delivered objects press the bumper at home: there a touch is not the obstacle.
 using obstacle = all<touch, no<hive>>;
 
-// Avoid Edges and Avoid Obstacle are two submachines (the paper names two
-// behaviors): backing away from the line, the line itself must not end the
-// backoff; backing away from an obstacle, a line behind the robot must.
-// `Extra...`: conjuncts added while searching (battery low leaves at once).
 // A backoff that ends with the line still under the sensor ran along the line
 // (or back over it): the turn from there is away from that same line, and
 // backing off again at once would only run on along it (row 20).
 struct TurnOnLine : Leaf<Phase::Turn> { static constexpr const char* name = "TurnOnLine"; };
+
+// Avoid Edges and Avoid Obstacle are two submachines (the paper names two
+// behaviors): backing away from the line, the line itself must not end the
+// backoff; backing away from an obstacle, a line behind the robot must.
+// `Extra...`: conjuncts added while searching (battery low leaves at once).
 template <class... Extra>
 struct AvoidEdges_ : Machine<AvoidEdges_<Extra...>> {
     static constexpr const char* name = "AvoidEdges";
