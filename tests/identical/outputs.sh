@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Writes every output a refactor must keep byte-identical, from one forager
+# binary, into OUT (docs/architecture.md, "Refactors keep behaviour"):
+#   traces and reports of `forager sim` for seeds 1-20 of both charts, the
+#   check reports (JSON and text) of both charts with both exits, their Promela
+#   models and DOT drawings, `forager sweep --seeds 1-50` lines without wall
+#   times, and the seed-1 SVG and replay page.
+#   tests/identical/outputs.sh BIN OUT
+set -euo pipefail
+bin=$1
+out=$2
+rm -rf "$out"
+mkdir -p "$out"
+
+for chart in paper fixed; do
+  for exit in backoff-turn edge-follow; do
+    tag=$chart-$exit
+    "$bin" dot --chart "$chart" --exit-home "$exit" -o "$out/$tag.dot"
+    "$bin" summary --chart "$chart" --exit-home "$exit" >"$out/$tag.summary.txt"
+    rc=0
+    "$bin" check --chart "$chart" --exit-home "$exit" --json "$out/$tag.check.json" \
+      --promela "$out/$tag.pml" --trace-dir "$out/$tag.traces" >"$out/$tag.check.txt" || rc=$?
+    [ "$rc" -le 1 ] || { echo "outputs: check --chart $chart --exit-home $exit exited $rc" >&2; exit 1; }
+    echo "$rc" >"$out/$tag.check.rc"
+    # The two timings are the only parts of a check report that its input does not decide.
+    sed -Ei 's/"(check|explore)_ms": [-0-9.eE+]+/"\1_ms": 0/' "$out/$tag.check.json"
+    sed -Ei 's/ in [0-9.eE+-]+ ms; checks took [0-9.eE+-]+ ms/ in - ms; checks took - ms/' "$out/$tag.check.txt"
+  done
+  for seed in $(seq 1 20); do
+    "$bin" sim --chart "$chart" --seed "$seed" --trace "$out/sim-$chart-$seed.csv" \
+      --json "$out/sim-$chart-$seed.json" >"$out/sim-$chart-$seed.txt"
+  done
+  # A sweep line's wall time is the one field that is not determined by its input.
+  "$bin" sweep --seeds 1-50 --chart "$chart" --jobs 2 --out "$out/sweep-$chart.raw.jsonl" 2>/dev/null
+  sed -E 's/"wall_s":[-0-9.eE+]+,?//' "$out/sweep-$chart.raw.jsonl" | sort >"$out/sweep-$chart.jsonl"
+  rm "$out/sweep-$chart.raw.jsonl"
+done
+"$bin" sim --seed 1 --svg "$out/seed1.svg" --html "$out/seed1.html" >/dev/null
+# The sim reports print wall-clock speed too: keep only what the mission decides.
+for f in "$out"/sim-*.txt; do
+  grep -vE 'wall|real time|x real' "$f" >"$f.tmp" || true
+  mv "$f.tmp" "$f"
+done
+for f in "$out"/sim-*.json; do
+  sed -E 's/"wall_s": [-0-9.eE+]+,?//' "$f" >"$f.tmp"
+  mv "$f.tmp" "$f"
+done
