@@ -1,6 +1,6 @@
 # Benchmarks print figures; they are not tests (docs/verification.md quotes them).
 add_executable(check_bench check_bench.cpp)
-target_link_libraries(check_bench PRIVATE forager_verify forager_warnings)
+target_link_libraries(check_bench PRIVATE forager_verify forager_charts forager_warnings)
 add_dependencies(check_bench forager)
 
 add_executable(sim_bench sim_bench.cpp)

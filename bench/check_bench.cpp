@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
 

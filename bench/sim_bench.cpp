@@ -14,7 +14,7 @@
 #include "sim/mission.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 
 using namespace forager;
 using Clock = std::chrono::steady_clock;

@@ -8,12 +8,22 @@ add_library(forager_scenario STATIC
   arena.cpp
   scenario.cpp)
 target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(forager_scenario PRIVATE tomlplusplus::tomlplusplus forager_warnings)
+# Header-only use of core (Params, Rng); the link puts core/ on the include path.
+target_link_libraries(forager_scenario PUBLIC forager_core PRIVATE tomlplusplus::tomlplusplus forager_warnings)
 
 add_library(forager_sim STATIC
   world.cpp
   mission.cpp
+  parts/faults.cpp
+  parts/recorder.cpp
+  parts/trace_writer.cpp
+  parts/work_cycles.cpp
+  parts/odometry.cpp
+  parts/deliveries.cpp
+  monitors/escaped.cpp
+  monitors/battery_stop.cpp
+  monitors/recollected.cpp
+  monitors/stuck.cpp
   report.cpp
   sweep.cpp
   recording.cpp

@@ -1,23 +1,20 @@
 #pragma once
 // One mission: the real Controller drives the simulated robot through the same
 // Readings -> MotorCommand interface forager-ev3 uses, and the run is measured.
-#include <deque>
+#include <cstdint>
 #include <map>
-#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "core/params.hpp"
-#include "core/phase.hpp"
 #include "sim/arena.hpp"
 #include "sim/recording.hpp"
 #include "sim/robot.hpp"
 
 namespace forager::sim {
 
-// Faults injected between the world and the controller (issue [4/5]): how a
-// design degrades when its robot is less than perfect.
+// Faults injected between the world and the controller (sim/parts/faults.hpp):
+// how a design degrades when its robot is less than perfect.
 struct Faults {
     double noise_scale = 1;          // multiplies the light and ultrasonic noise
     double drop_rate = 0;            // chance a control tick sees the previous readings again
@@ -38,21 +35,11 @@ struct MissionOptions {
     double duration_s = 1200;      // 20 minutes: three 5-minute work cycles, their returns and rests
     double physics_dt = 1.0 / 60;  // fixed Box2D step
     double control_dt = 0.02;      // 50 Hz control ticks
-    // stuck: no delivery while confined for this long, not resting: within
-    // stuck_radius (dm) of one place, or never out of the home area (the
-    // paper's "stuck and unable to leave the home area")
-    double stuck_window_s = 90;
-    double stuck_radius = 4.0;
-    // stuck, too: on its way home with one object the robot is turned back
-    // (starts a backoff) within turn_back_radius (dm) of where that return was
-    // turned back before, after being farther than stuck_radius from there: it
-    // went round a loop that does not reach the hive (the home pile's Avoid
-    // Obstacle, section 4). Turn-backs in one place are the confined shape.
-    double turn_back_radius = 1.0;
-    // escaped: wholly outside the line for this long. An edge follower that
-    // overshoots a 2 cm line head-on swings out and back within a second;
-    // leaving the area is staying out.
-    double escape_grace_s = 2.0;
+    // The failure monitors' settings (sim/monitors/stuck.hpp, escaped.hpp).
+    double stuck_window_s = 90;    // stuck: no delivery while confined for this long, not resting
+    double stuck_radius = 4.0;     // stuck in place: within this (dm) of one place
+    double turn_back_radius = 1.0; // stuck in a loop: turned back again within this (dm) of an earlier turn-back
+    double escape_grace_s = 2.0;   // escaped: wholly outside the line for this long
     std::string trace_csv;         // one row per control tick, if set
     Faults faults;
     double record_every_s = 0;     // > 0: keep a Recording sampled this often (pictures, replay)
@@ -82,26 +69,9 @@ struct MissionResult {
     bool has(const std::string& kind) const;
 };
 
-// Stuck's two confined shapes, over (time, position) samples of the stuck
-// window: all within `radius` of the first, or all in the home area.
-enum class Confinement : std::uint8_t { None, InPlace, AtHome };
-Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
-
-// The loop shape of stuck, one control tick at a time: when this tick closes
-// a loop of turn-backs on the way home, the time of the earlier turn-back.
-struct TurnBacks {
-    struct Place {
-        Vec at;
-        double t = 0;
-        bool left = false; // the robot has been farther than `away` from it since
-    };
-    int object = -1; // the object carried in this return (-1: none)
-    Phase before = Phase::Wander;
-    std::vector<Place> places; // where this return was turned back
-    std::optional<double> tick(Phase phase, int held, Vec at, double t, double radius, double away);
-};
-
-// Throws std::runtime_error if the trace cannot be written.
+// Runs the mission loop (sim/mission.cpp) with its parts (sim/parts/) and
+// failure monitors (sim/monitors/). Throws std::runtime_error if the trace
+// cannot be written, std::invalid_argument on a bad reading.
 MissionResult run_mission(const Arena& arena, const Params& params, const RobotSpec& robot, const MissionOptions& opt);
 
 } // namespace forager::sim

@@ -1,14 +1,17 @@
-# The controller core: readings, predicates, behaviors, controller. No Boost.MSM
-# here: the controller talks to a chart through statecharts/chart.hpp.
+# The controller core: readings, predicates, behaviors, the chart interface
+# (core/chart.hpp, implemented by statecharts/) and the controller. The lowest
+# layer: it exports src/ alone, so it cannot include statecharts/, verify/ or sim/.
 add_library(forager_core STATIC
   core/readings.cpp
   core/phase.cpp
   core/predicates.cpp
   core/behaviors/general.cpp
   core/behaviors/advanced.cpp
+  core/atomic_file.cpp
+  core/chart.cpp
   core/controller.cpp
   core/trace_csv.cpp)
-target_include_directories(forager_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_include_directories(forager_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forager_core PRIVATE forager_warnings)
 
 # forager-ev3 and its hardware layer; a cross build (the brick) stops here.
@@ -19,7 +22,6 @@ endif()
 
 add_executable(forager
   cli/main.cpp
-  cli/atomic_file.cpp
   cli/cmd_chart.cpp
   cli/cmd_check.cpp
   cli/cmd_sim.cpp

@@ -1,8 +1,8 @@
 # The charts: each in its own translation unit (Boost.MSM is slow to compile).
 add_library(forager_charts STATIC
-  chart.cpp
+  registry.cpp
   paper_chart.cpp
   fixed_chart.cpp
   dot.cpp)
-target_include_directories(forager_charts PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(forager_charts PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_charts PUBLIC forager_core Boost::headers PRIVATE forager_warnings)

@@ -1,12 +1,22 @@
 #pragma once
-// Factories for the two charts; each lives in its own translation unit because
-// Boost.MSM tables are expensive to compile.
+// The charts forager ships, by name: what `--chart NAME` picks. Each chart is
+// in its own translation unit because Boost.MSM tables are expensive to compile.
 #include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "core/chart.hpp"
 #include "core/params.hpp"
-#include "statecharts/chart.hpp"
 
 namespace forager {
+
+const std::vector<std::string>& chart_names();
+// Throws std::invalid_argument naming the chart and the known ones.
+// `exit`: the ExitHome submachine (the paper's two strategies, Params::exit_home).
+std::unique_ptr<Chart> make_chart(std::string_view name, ExitMode exit = ExitMode::BackoffTurn);
+
 std::unique_ptr<Chart> make_paper_chart(ExitMode exit);
 std::unique_ptr<Chart> make_fixed_chart(ExitMode exit);
+
 } // namespace forager

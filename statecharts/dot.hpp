@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 
 namespace forager {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <type_traits>
 
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 #include "statecharts/msm_rows.hpp"
 
 namespace forager::msm_reflect {

@@ -27,7 +27,7 @@ gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
 
 # SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
 add_executable(forager_spin_tests spin_crosscheck_test.cpp)
-target_link_libraries(forager_spin_tests PRIVATE forager_verify GTest::gtest_main forager_warnings)
+target_link_libraries(forager_spin_tests PRIVATE forager_verify forager_charts GTest::gtest_main forager_warnings)
 gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS spin)
 
 # The command line as a user meets it: exit codes and one-line errors.
@@ -39,3 +39,8 @@ add_subdirectory(ev3)
 # The replay page in headless Chromium (Debian chromium).
 add_test(NAME replay.page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page_test.sh $<TARGET_FILE:forager>)
 set_tests_properties(replay.page PROPERTIES LABELS chromium TIMEOUT 600)
+
+# The layers of docs/architecture.md: every #include points down (and the check
+# itself catches an upward one).
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_selftest.sh)

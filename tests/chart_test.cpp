@@ -4,7 +4,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 
 using namespace forager;
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 #include "statecharts/dot.hpp"
 
 using namespace forager;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/controller.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 
 namespace forager::testing {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 #include "verify/checks.hpp"
 #include "verify/trace.hpp"
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/mission.hpp"
+#include "sim/monitors/stuck.hpp"
 #include "sim/scenario.hpp"
 
 using namespace forager::sim;

@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
 

@@ -1,4 +1,4 @@
-# The checker: explores a compiled chart and checks it; exports Promela.
+# The checker: explores any Chart (core/chart.hpp) and checks it; exports Promela.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(forager_verify STATIC
   model.cpp
@@ -8,4 +8,4 @@ add_library(forager_verify STATIC
   report.cpp
   promela.cpp)
 target_include_directories(forager_verify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forager_verify PUBLIC forager_charts nlohmann_json::nlohmann_json PRIVATE forager_warnings)
+target_link_libraries(forager_verify PUBLIC forager_core nlohmann_json::nlohmann_json PRIVATE forager_warnings)

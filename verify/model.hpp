@@ -9,7 +9,7 @@
 
 #include "core/phase.hpp"
 #include "core/predicates.hpp"
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 
 namespace forager::verify {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 
 namespace forager::verify {
 

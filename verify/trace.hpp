@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 #include "verify/explore.hpp"
 
 namespace forager::verify {

@@ -16,7 +16,7 @@
 
 #include "core/controller.hpp"
 #include "core/trace_csv.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 
 namespace {
 

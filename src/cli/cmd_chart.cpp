@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "cli/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "cli/commands.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 #include "statecharts/dot.hpp"
 #include "verify/trace.hpp"
 

@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "cli/commands.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
 #include "verify/report.hpp"

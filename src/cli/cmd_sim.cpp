@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "cli/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "sim/mission.hpp"
 #include "sim/report.hpp"

@@ -9,7 +9,7 @@
 #include <regex>
 #include <thread>
 
-#include "cli/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 #include "verify/trace.hpp"
 
 namespace forager::cli {

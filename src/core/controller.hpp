@@ -9,7 +9,7 @@
 #include "core/params.hpp"
 #include "core/predicates.hpp"
 #include "core/readings.hpp"
-#include "statecharts/chart.hpp"
+#include "core/chart.hpp"
 
 namespace forager {
 

@@ -21,7 +21,7 @@
 #include "ev3/safety.hpp"
 #include "ev3/sysfs.hpp"
 #include "ev3/trace_file.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 
 namespace {
 

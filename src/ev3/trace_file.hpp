@@ -3,16 +3,16 @@
 // empty. It is written to FILE.tmp and renamed to FILE when the run ends,
 // however it ends (duration, signal, fault): every row is whole, and the rows
 // up to a fault are what the viewer should replay.
-#include <fstream>
 #include <string>
 
+#include "core/atomic_file.hpp"
 #include "core/trace_csv.hpp"
 
 namespace forager::ev3 {
 
 struct TraceFile {
-    std::string path; // FILE; empty: no trace
-    std::ofstream out;
+    std::string path; // FILE; empty: no trace (or no longer one)
+    AtomicFile file;  // FILE.tmp until finish_trace
 };
 
 // Creates FILE.tmp with the header. Throws std::runtime_error naming FILE.

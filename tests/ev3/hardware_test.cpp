@@ -16,7 +16,7 @@
 #include "ev3/safety.hpp"
 #include "ev3/sysfs.hpp"
 #include "ev3/trace_file.hpp"
-#include "statecharts/chart.hpp"
+#include "statecharts/charts.hpp"
 
 namespace fs = std::filesystem;
 using namespace forager;

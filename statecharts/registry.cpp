@@ -1,16 +1,8 @@
-#include "statecharts/chart.hpp"
-
 #include <stdexcept>
 
 #include "statecharts/charts.hpp"
 
 namespace forager {
-
-int ChartGraph::find_state(std::string_view path) const {
-    for (std::size_t i = 0; i < states.size(); ++i)
-        if (states[i].path == path) return static_cast<int>(i);
-    return -1;
-}
 
 const std::vector<std::string>& chart_names() {
     static const std::vector<std::string> names = {"paper", "fixed"};

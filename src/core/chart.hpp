@@ -1,7 +1,8 @@
 #pragma once
-// A compiled statechart behind a small interface: what the controller runs,
-// what the checker explores and what every drawing and export describes.
-// ChartGraph is read off the Boost.MSM transition table itself (msm_reflect.hpp),
+// The interface of a compiled statechart: what the controller runs, what the
+// checker explores and what every drawing and export describes. Core owns it
+// and statecharts/ implements it (as Box2D owns b2ContactListener): the
+// ChartGraph is read off a Boost.MSM transition table (statecharts/msm_reflect.hpp),
 // never written by hand.
 #include <array>
 #include <cstdint>
@@ -91,11 +92,5 @@ public:
 
     std::string active_path() const { return graph().states[static_cast<std::size_t>(active().leaf())].path; }
 };
-
-// The charts forager ships, by name.
-const std::vector<std::string>& chart_names();
-// Throws std::invalid_argument naming the chart and the known ones.
-// `exit`: the ExitHome submachine (the paper's two strategies, Params::exit_home).
-std::unique_ptr<Chart> make_chart(std::string_view name, ExitMode exit = ExitMode::BackoffTurn);
 
 } // namespace forager

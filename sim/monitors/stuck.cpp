@@ -1,0 +1,72 @@
+#include "sim/monitors/stuck.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/parts/work_cycles.hpp"
+
+namespace forager::sim {
+namespace {
+double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
+} // namespace
+
+Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius) {
+    if (recent.empty()) return Confinement::None;
+    bool in_place = true, at_home = true;
+    for (const auto& q : recent) {
+        in_place = in_place && dist(q.second, recent.front().second) < radius;
+        at_home = at_home && dist(q.second, arena.hive.center) < arena.home_radius;
+    }
+    return in_place ? Confinement::InPlace : at_home ? Confinement::AtHome : Confinement::None;
+}
+
+std::optional<double> TurnBacks::tick(Phase phase, int held, Vec at, double t, double radius, double away) {
+    const bool turned_back = phase == Phase::Backoff && before != Phase::Backoff;
+    before = phase;
+    if (held != object) {
+        object = held;
+        places.clear();
+    }
+    if (held < 0) return std::nullopt;
+    for (Place& p : places) p.left = p.left || dist(p.at, at) > away;
+    if (!turned_back) return std::nullopt;
+    const auto again = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.left && dist(p.at, at) < radius; });
+    const std::optional<double> since = again == places.end() ? std::nullopt : std::optional<double>(again->t);
+    places.push_back({at, t});
+    return since;
+}
+
+void StuckMonitor::on_tick(const Tick& tick, MissionResult& res) {
+    const Phase phase = tick.controller.clocks().phase;
+    const Vec at{tick.pose.x, tick.pose.y};
+    const auto loop = turn_backs_.tick(phase, tick.world.held_object(), at, tick.t, opt_.turn_back_radius, opt_.stuck_radius);
+    if (loop && !reported_) {
+        char why[96];
+        std::snprintf(why, sizeof why, "turned back again where this return was turned back at %.1f s", *loop);
+        report(res, tick.t, tick.pose, why);
+        reported_ = true;
+    }
+    // Positions are sampled once a second: the check stays off the per-tick path.
+    if (!resting(phase) && tick.t >= next_sample_ && !reported_) check_confined(tick, res);
+}
+
+void StuckMonitor::check_confined(const Tick& tick, MissionResult& res) {
+    const double t = tick.t;
+    next_sample_ = t + 1.0;
+    recent_.push_back({t, {tick.pose.x, tick.pose.y}});
+    while (recent_.front().first < t - opt_.stuck_window_s) recent_.pop_front();
+    const bool long_enough = t - deliveries_.last_delivery_s() >= opt_.stuck_window_s &&
+                             recent_.front().first <= t - opt_.stuck_window_s + 1;
+    const Confinement shape = long_enough ? confinement(recent_, arena_, opt_.stuck_radius) : Confinement::None;
+    if (shape == Confinement::None) return;
+    char why[96];
+    if (shape == Confinement::InPlace)
+        std::snprintf(why, sizeof why, "within %.0f cm of one place since %.1f s", opt_.stuck_radius * 10, recent_.front().first);
+    else
+        std::snprintf(why, sizeof why, "never out of the home area since %.1f s", recent_.front().first);
+    report(res, t, tick.pose, why);
+    reported_ = true;
+}
+
+} // namespace forager::sim

@@ -1,0 +1,19 @@
+#include "sim/parts/odometry.hpp"
+
+#include <cmath>
+
+#include "sim/recording.hpp"
+
+namespace forager::sim {
+
+void Odometry::on_tick(const Tick& tick, MissionResult& res) {
+    res.time_in[top_state(tick.controller.state_path())] += control_dt_;
+}
+
+bool Odometry::on_step(const Step& step, MissionResult& res) {
+    res.distance_dm += std::hypot(step.pose.x - last_.x, step.pose.y - last_.y);
+    last_ = {step.pose.x, step.pose.y};
+    return false;
+}
+
+} // namespace forager::sim

@@ -1,0 +1,20 @@
+#pragma once
+// Where the time and the wheels went: seconds in each top-level state
+// (MissionResult::time_in, per control tick) and the distance driven
+// (MissionResult::distance_dm, per physics step).
+#include "sim/parts/part.hpp"
+
+namespace forager::sim {
+
+class Odometry : public MissionPart {
+public:
+    Odometry(Vec start, double control_dt) : last_(start), control_dt_(control_dt) {}
+    void on_tick(const Tick& tick, MissionResult& res) override;
+    bool on_step(const Step& step, MissionResult& res) override;
+
+private:
+    Vec last_;          // the robot after the previous step
+    double control_dt_; // seconds a control tick stands for
+};
+
+} // namespace forager::sim
