@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 packages=(
   cmake ninja-build g++ git
   libboost-dev libbox2d-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev
-  graphviz spin
+  graphviz spin universal-ctags
   crossbuild-essential-armel qemu-user
   clang libclang-rt-14-dev
   chromium

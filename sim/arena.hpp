@@ -7,6 +7,8 @@
 
 namespace forager::sim {
 
+inline constexpr double kPi = 3.14159265358979323846; // headings are in radians
+
 struct Vec {
     double x = 0;
     double y = 0;

@@ -11,7 +11,6 @@
 
 namespace forager::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kCm = 0.1; // decimetres per centimetre
 
 // Reads one table strictly: every key must be claimed by a field; what is

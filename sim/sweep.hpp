@@ -20,7 +20,7 @@ struct SweepOptions {
     int jobs = 1;
     int shard_index = 1, shard_count = 1; // --shard I/N: seeds first + (I-1), first + (I-1) + N, ...
     Faults faults;
-    std::optional<WanderMode> wander; // overrides the scenario's (issue [4/5] strategies)
+    std::optional<WanderMode> wander; // overrides the scenario's (the paper's two wandering strategies)
     std::optional<ExitMode> exit_home; // likewise
     std::string out;                      // JSON lines, appended
 };

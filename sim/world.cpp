@@ -5,7 +5,6 @@
 
 namespace forager::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kGravity = 98.1;  // dm/s^2
 constexpr double kBlack = 5.0;     // floor light on the line
 constexpr double kWhite = 75.0;    // ... on the white floor

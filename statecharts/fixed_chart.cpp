@@ -13,31 +13,33 @@ using namespace forager::fixed_parts;
 template <class Exit>
 struct Fixed_ : Machine<Fixed_<Exit>> {
     using ExitHome = Exit;
+    // The diagram's one "battery low, from anywhere" arrow, one row per state (N3).
+    template <class From> using LowBattery = Go<From, BatteryLow, all<batt_low, R<N::N3>>>;
     static constexpr const char* name = "fixed";
     using initial_state = Search;
     struct transition_table : boost::mpl::vector<
         //  source     target      guard
         Go< Search,    Grasp,      all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>> >,
         Go< Search,    Night,      all<work_over, R<N::N3>, no<batt_low>> >,
-        Go< Search,    BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Search>,
         Go< Grasp,     Return,     all<grip_done, obj, R<N::fixed::N5>, no<batt_low>> >,
         // closed on nothing: open the gripper again and search on from here
         Go< Grasp,     Reopen,     all<grip_done, no<obj>, no<batt_low>> >,
-        Go< Grasp,     BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Grasp>,
         Go< Return,    Release,    all<hive, no<batt_low>> >,
         // object lost on the way: open the (empty) gripper before searching on
         Go< Return,    Reopen,     all<no<hive>, R<N::fixed::N6>> >,
-        Go< Return,    BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Return>,
         Go< Reopen,    Search,     all<grip_done, no<batt_low>> >,
-        Go< Reopen,    BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Reopen>,
         Go< Release,   ExitHome,   all<grip_done, R<N::fixed::N7>, no<batt_low>> >,
         Go< Release,   Night,      all<grip_done, work_over, R<N::N3>, no<batt_low>> >,
-        Go< Release,   BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Release>,
         Go< ExitHome,  Search,     all<turn_done, R<N::fixed::N4>> >,
         Go< ExitHome,  Night,      all<turn_done, work_over, R<N::N3>, no<batt_low>> >,
-        Go< ExitHome,  BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<ExitHome>,
         Go< Night,     ExitHome,   all<rest_over, no<batt_low>> >,
-        Go< Night,     BatteryLow, all<batt_low, R<N::N3>> >
+        LowBattery<Night>
     > {};
 };
 template <class Exit> using Fixed = Sub<Fixed_<Exit>>;

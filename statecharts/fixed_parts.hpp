@@ -14,7 +14,7 @@ using obstacle = all<touch, no<hive>>;
 
 // A backoff that ends with the line still under the sensor ran along the line
 // (or back over it): the turn from there is away from that same line, and
-// backing off again at once would only run on along it (row 20).
+// backing off again at once would only run on along it (change 20).
 struct TurnOnLine : Leaf<Phase::Turn> { static constexpr const char* name = "TurnOnLine"; };
 
 // Avoid Edges and Avoid Obstacle are two submachines (the paper names two
@@ -93,13 +93,13 @@ struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
 // On the way home a touch near the hive is the pile of delivered objects: they
 // lie where the robot stopped for the hive, so the next return presses them
 // just before it reads 50 cm. Push on to the hive; turned back, a return can
-// meet the pile again and again (docs/fixed-chart.md row 18).
+// meet the pile again and again (docs/fixed-chart.md change 18).
 using in_the_way = all<touch, no<near_hive>>;
 using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<in_the_way>>, all<in_the_way, R<N::N7>>>>;
 
 // The gripper opened away from the hive (closed on nothing, or the object was
 // lost on the way home): search on from where it stands. The backoff and turn
-// out of home, run here, backed blindly over the line (row 19).
+// out of home, run here, backed blindly over the line (change 19).
 struct Reopen : Leaf<Phase::Release> {
     static constexpr const char* name = "Reopen";
     static constexpr Mission mission = Mission::CollectObject;

@@ -48,28 +48,30 @@ using BatteryLow = Sub<BatteryLow_<Return>>;
 template <class Exit>
 struct Paper_ : Machine<Paper_<Exit>> {
     using ExitHome = Exit;
+    // The diagram's one "battery low, from anywhere" arrow, one row per state (N3).
+    template <class From> using LowBattery = Go<From, BatteryLow, all<batt_low, R<N::N3>>>;
     static constexpr const char* name = "paper";
     using initial_state = Search;
     struct transition_table : boost::mpl::vector<
         //  source     target      guard
         Go< Search,    Grasp,      all<obj, R<N::N3>> >,
         Go< Search,    Night,      all<work_over, R<N::N3>> >,
-        Go< Search,    BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Search>,
         Go< Grasp,     Return,     all<grip_done, R<N::paper::N5>> >,
-        Go< Grasp,     BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Grasp>,
         Go< Return,    Release,    hive >,
         Go< Return,    Search,     all<no<obj>, R<N::paper::N6>> >,
-        Go< Return,    BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Return>,
         Go< Release,   ExitHome,   all<grip_done, R<N::N7>> >,
         Go< Release,   Night,      all<grip_done, work_over, R<N::N3>> >,
-        Go< Release,   BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<Release>,
         // "or when touch sensor detects a collision ... Backoff and Turn"
         Go< ExitHome,  ExitHome,   all<touch, R<N::N7>> >,
         Go< ExitHome,  Search,     all<turn_done, R<N::paper::N4>> >,
-        Go< ExitHome,  BatteryLow, all<batt_low, R<N::N3>> >,
+        LowBattery<ExitHome>,
         // after the rest, wander again (N4); the exit strategy is the paper's for deliveries only
         Go< Night,     Search,     all<rest_over, R<N::paper::N4>> >,
-        Go< Night,     BatteryLow, all<batt_low, R<N::N3>> >
+        LowBattery<Night>
     > {};
 };
 template <class Exit> using Paper = Sub<Paper_<Exit>>;

@@ -44,3 +44,15 @@ set_tests_properties(replay.page PROPERTIES LABELS chromium TIMEOUT 600)
 # itself catches an upward one).
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layers.selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_selftest.sh)
+
+# Every function in src/, statecharts/, verify/ and sim/ at most 60 lines (Universal Ctags).
+add_test(NAME style.function_length COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/function_length_test.sh ${PROJECT_SOURCE_DIR})
+
+# Refactors keep behaviour byte-identical: every output of tests/identical/outputs.sh
+# against the manifest of the last deliberate change (a Release build's: the
+# sanitizer build's floating point need not match it).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME behaviour.identical
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identical/identical_test.sh $<TARGET_FILE:forager> ${CMAKE_CURRENT_BINARY_DIR}/identical)
+  set_tests_properties(behaviour.identical PROPERTIES TIMEOUT 600)
+endif()

@@ -3,7 +3,7 @@
 # (cmake/ev3-cross.cmake) and run under qemu-arm -cpu arm926 against fake
 # sysfs trees assembled from the nodes captured on real bricks.
 add_executable(forager_ev3_tests hardware_test.cpp)
-target_link_libraries(forager_ev3_tests PRIVATE forager_ev3 GTest::gtest_main forager_warnings)
+target_link_libraries(forager_ev3_tests PRIVATE forager_ev3 forager_charts GTest::gtest_main forager_warnings)
 target_compile_definitions(forager_ev3_tests PRIVATE FORAGER_EV3_CONF="${PROJECT_SOURCE_DIR}/src/ev3/forager-ev3.conf")
 gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ev3)
 
