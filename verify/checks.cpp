@@ -220,6 +220,30 @@ Trace lasso(const Ctx& c, const std::vector<int>& comp, int id, const std::vecto
     return t;
 }
 
+// The frozen worlds: every valuation of the sensors alone that can hold,
+// in order of how much they hold, so the story is the simplest.
+std::vector<std::uint16_t> frozen_worlds(std::uint16_t sensors) {
+    std::vector<std::uint16_t> worlds;
+    for (unsigned b = 0; b < kValuations; ++b)
+        if ((b & ~sensors) == 0 && sensors_agree(Predicates{static_cast<std::uint16_t>(b)})) worlds.push_back(static_cast<std::uint16_t>(b));
+    std::stable_sort(worlds.begin(), worlds.end(),
+                     [](std::uint16_t a, std::uint16_t b) { return __builtin_popcount(a) < __builtin_popcount(b); });
+    return worlds;
+}
+
+// The simplest of the frozen worlds that trap a cycle, those no smaller one
+// does: "{obj} or {touch}".
+std::string simplest_worlds(const std::vector<std::uint16_t>& traps) {
+    std::string simplest;
+    for (std::uint16_t w : traps) {
+        const bool minimal = std::none_of(traps.begin(), traps.end(), [w](std::uint16_t u) {
+            return u != w && (u & w) == u;
+        });
+        if (minimal) simplest += (simplest.empty() ? "" : " or ") + std::string("{") + to_string(Predicates{w}) + "}";
+    }
+    return simplest;
+}
+
 // --- trapped: transitions fire forever in a frozen world, no progress ---
 CheckResult livelock(const Ctx& c) {
     CheckResult r{"livelock",
@@ -229,12 +253,7 @@ CheckResult livelock(const Ctx& c) {
     const std::uint16_t sensors = bit(Pred::obj) | bit(Pred::edge) | bit(Pred::touch) | bit(Pred::hive) | bit(Pred::near_hive);
     std::map<std::set<int>, std::size_t> reported; // trapped leaves -> finding
     std::vector<std::vector<std::uint16_t>> worlds_of; // per finding: the frozen worlds that trap it
-    // Frozen worlds in order of how much they hold, so the story is the simplest.
-    std::vector<std::uint16_t> worlds;
-    for (unsigned b = 0; b < kValuations; ++b)
-        if ((b & ~sensors) == 0 && sensors_agree(Predicates{static_cast<std::uint16_t>(b)})) worlds.push_back(static_cast<std::uint16_t>(b));
-    std::stable_sort(worlds.begin(), worlds.end(),
-                     [](std::uint16_t a, std::uint16_t b) { return __builtin_popcount(a) < __builtin_popcount(b); });
+    const std::vector<std::uint16_t> worlds = frozen_worlds(sensors);
     for (std::uint16_t world : worlds) {
         const EdgeFilter keep = [&](const Edge& e) {
             return e.row >= 0 && !c.f.progress[static_cast<std::size_t>(e.row)] && (e.v.bits & sensors) == world &&
@@ -266,20 +285,11 @@ CheckResult livelock(const Ctx& c) {
             r.findings.push_back(f);
         }
     }
-    // Name the simplest frozen worlds that trap it: those no smaller one does.
-    for (std::size_t i = 0; i < r.findings.size(); ++i) {
-        const auto& traps = worlds_of[i];
-        std::string simplest;
-        for (std::uint16_t w : traps) {
-            const bool minimal = std::none_of(traps.begin(), traps.end(), [w](std::uint16_t u) {
-                return u != w && (u & w) == u;
-            });
-            if (minimal) simplest += (simplest.empty() ? "" : " or ") + std::string("{") + to_string(Predicates{w}) + "}";
-        }
-        r.findings[i].summary += " while " + simplest + " stays sensed (" + std::to_string(traps.size()) +
+    // Name the simplest frozen worlds that trap it.
+    for (std::size_t i = 0; i < r.findings.size(); ++i)
+        r.findings[i].summary += " while " + simplest_worlds(worlds_of[i]) + " stays sensed (" + std::to_string(worlds_of[i].size()) +
                                  " of " + std::to_string(worlds.size()) + " frozen worlds trap it), battery fine, work time not over: the same "
                                  "transitions fire forever";
-    }
     return r;
 }
 
