@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 
+#include "verify/invariants.hpp"
+
 namespace forager::verify {
 namespace {
 
@@ -293,50 +295,7 @@ CheckResult livelock(const Ctx& c) {
     return r;
 }
 
-// --- invariants, on every explored step ---
-struct Invariant {
-    const char* name;
-    const char* title;
-    std::function<bool(const Ctx&, const Edge&)> broken;
-    const char* what;
-};
-
-std::vector<Invariant> invariants() {
-    return {
-        {"inv.no-wander-holding", "never wander while holding an object (grasped, still seen, not yet released)",
-         [](const Ctx& c, const Edge& e) {
-             return c.phase_at(e.to) == Phase::Wander && c.node(e.to).env.holding;
-         },
-         "wanders holding an object"},
-        {"inv.battery-heads-home", "battery low -> on the way home or stopped, within one step",
-         [](const Ctx& c, const Edge& e) {
-             const int leaf = c.node(e.to).leaf;
-             return e.v[Pred::batt_low] && c.f.mission(leaf) != Mission::BatteryLow && !c.f.heads_home[static_cast<std::size_t>(leaf)];
-         },
-         "battery low, yet not heading home"},
-        {"inv.release-at-hive", "an object is released only when the hive is detected",
-         [](const Ctx& c, const Edge& e) {
-             return e.row >= 0 && c.phase_at(e.to) == Phase::Release && c.phase_at(e.from) != Phase::Release &&
-                    e.v[Pred::obj] && !e.v[Pred::hive];
-         },
-         "releases the object away from the hive"},
-        {"inv.rest-at-home", "rest only at home (hive detected)",
-         [](const Ctx& c, const Edge& e) {
-             return e.row >= 0 && c.phase_at(e.to) == Phase::Rest && c.phase_at(e.from) != Phase::Rest && !e.v[Pred::hive];
-         },
-         "rests away from the hive"},
-        {"inv.no-backoff-restart-by-edge", "a backoff is never restarted by an edge while already backing off",
-         [](const Ctx& c, const Edge& e) {
-             if (e.row < 0 || c.phase_at(e.from) != Phase::Backoff || c.phase_at(e.to) != Phase::Backoff) return false;
-             const auto& row = c.f.g.rows[static_cast<std::size_t>(e.row)];
-             Predicates without = e.v;
-             without.set(Pred::edge, false);
-             return e.v[Pred::edge] && !row.eval(without);
-         },
-         "backs off again because of an edge, mid-backoff"},
-    };
-}
-
+// --- invariants, on every explored step (the list: verify/invariants.cpp) ---
 std::vector<CheckResult> check_invariants(const Ctx& c) {
     std::vector<CheckResult> out;
     for (const auto& inv : invariants()) {
@@ -344,7 +303,7 @@ std::vector<CheckResult> check_invariants(const Ctx& c) {
         std::set<int> rows; // one finding per row that breaks it (or per state when no row fired)
         for (std::size_t ei = 0; ei < c.g.edges.size(); ++ei) {
             const Edge& e = c.g.edges[ei];
-            if (!inv.broken(c, e)) continue;
+            if (!inv.broken(c.f, c.g, e)) continue;
             const int key = e.row >= 0 ? e.row : -1 - c.node(e.to).leaf;
             if (!rows.insert(key).second) continue;
             Finding f;

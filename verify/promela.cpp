@@ -6,6 +6,7 @@
 #include <regex>
 #include <sstream>
 
+#include "verify/invariants.hpp"
 #include "verify/model.hpp"
 
 namespace forager::verify {
@@ -224,14 +225,10 @@ std::string to_promela(const ChartGraph& g) {
       << "    if :: fc == 0 && s_fair -> fc = 1 :: else -> skip fi;\n"
       << "    if :: fc == 1 && s_time -> fc = 2 :: else -> skip fi;\n"
       << "    if :: fc == 2 && (!homing || s_hive_line) -> fc = 0; fair_tick = true :: else -> skip fi;\n"
-      << "    /* invariants */\n"
-      << "#ifdef CHECK_INV_NO_WANDER_HOLDING\n    assert(!(IS_WANDER(leaf) && e_holding));\n#endif\n"
-      << "#ifdef CHECK_INV_BATTERY_HEADS_HOME\n    assert(!(batt_low && !BATTERY_LOW(leaf) && !HOMING(leaf)));\n#endif\n"
-      << "#ifdef CHECK_INV_RELEASE_AT_HIVE\n    assert(!(fired >= 0 && IS_RELEASE(leaf) && !IS_RELEASE(before) && obj && !hive));\n#endif\n"
-      << "#ifdef CHECK_INV_REST_AT_HOME\n    assert(!(fired >= 0 && IS_REST(leaf) && !IS_REST(before) && !hive));\n#endif\n"
-      << "#ifdef CHECK_INV_NO_BACKOFF_RESTART_BY_EDGE\n"
-      << "    assert(!(fired >= 0 && IS_BACKOFF(before) && IS_BACKOFF(leaf) && edge && !FIRED_WITHOUT_EDGE));\n#endif\n"
-      << "    /* the world may freeze from here on (battery fine, work time not over) */\n"
+      << "    /* invariants */\n";
+    for (const Invariant& inv : invariants())
+        o << "#ifdef " << promela_switch(inv.name) << "\n    assert(!(" << inv.promela << "));\n#endif\n";
+    o << "    /* the world may freeze from here on (battery fine, work time not over) */\n"
       << "    if\n    :: !frozen && !e_batt && !e_work -> frozen = true; f_obj = obj; f_edge = edge; f_touch = touch; f_hive = hive; f_near_hive = near_hive\n"
       << "    :: true -> skip\n    fi;\n"
       << "    /* inputs live for one tick only: forget them (a smaller state space) */\n    ";

@@ -4,7 +4,7 @@
 // as forager's own checker, so the two can be compared check by check.
 //
 // Compile-time switches (spin -D...): CHECK_CONFLICT and one CHECK_INV_* per
-// invariant turn on that check's assertions; progress labels serve
+// invariant (verify/invariants.cpp) turn on that check's assertions; progress labels serve
 // `-DNP ... ./pan -l` (livelock); the ltl blocks `deadlock`, `live_grasp`,
 // `live_battery` serve `./pan -a -N NAME`.
 #include <string>
