@@ -14,94 +14,62 @@ namespace {
 
 std::string m(int c) { return "m" + std::to_string(c); }
 std::string num(int v) { return std::to_string(v); }
+std::string upper(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+    return s;
+}
+// Appends `term` to the disjunction `s`.
+void add_or(std::string& s, const std::string& term) { s += (s.empty() ? "" : " || ") + term; }
 
-// "(x == 3 || x == 9)" over the states satisfying `pick`, or "false".
+// "(x == 3 || x == 9)" over the leaves satisfying `pick`, or "false".
 std::string set_macro(const ChartGraph& g, const std::function<bool(const StateInfo&)>& pick) {
     std::string s;
     for (std::size_t i = 1; i < g.states.size(); ++i)
-        if (!g.states[i].composite && pick(g.states[i])) s += (s.empty() ? "" : " || ") + std::string("x == ") + num(static_cast<int>(i));
+        if (!g.states[i].composite && pick(g.states[i])) add_or(s, "x == " + num(static_cast<int>(i)));
     return s.empty() ? "false" : "(" + s + ")";
 }
 
+// Writes the model section by section, in file order (to_promela): the
+// declarations, the macros, the chart's inlines, the environment's inline, the
+// robot process (which writes the asserts in place), the ltl claims.
 struct Writer {
-    const ChartGraph& g;
-    std::ostringstream o;
+    const ChartGraph& g;   // the chart written
+    std::ostringstream o;  // the model so far
 
     const StateInfo& st(int i) const { return g.states[static_cast<std::size_t>(i)]; }
-
-    void enter_inline(int c) {
-        o << "inline enter" << c << "() {\n  " << m(c) << " = " << st(c).initial_child << ";\n";
-        if (st(st(c).initial_child).composite) o << "  enter" << st(c).initial_child << "();\n";
-        o << "}\n";
-    }
-
-    // MSM: the active submachine sees the tick first; only if no row fired
-    // inside it are this table's rows tried, the last row of a source first.
-    void step_inline(int c) {
-        const auto& s = st(c);
-        o << "inline step" << c << "() {\n";
-        bool any_child = false;
-        for (int k : s.children) any_child = any_child || st(k).composite;
-        if (any_child) {
-            o << "  if\n";
-            for (int k : s.children)
-                if (st(k).composite) o << "  :: " << m(c) << " == " << k << " -> step" << k << "()\n";
-            o << "  :: else -> skip\n  fi;\n";
-        }
-        o << "  if\n  :: fired < 0 ->\n    if\n";
-        for (int src : s.children) {
-            std::vector<int> rows;
-            for (int r : s.rows)
-                if (g.rows[static_cast<std::size_t>(r)].source == src) rows.push_back(r);
-            if (rows.empty()) continue;
-            std::reverse(rows.begin(), rows.end());
-            o << "    :: " << m(c) << " == " << src << " ->\n";
-            std::string indent = "      ";
-            for (int r : rows) {
-                const auto& row = g.rows[static_cast<std::size_t>(r)];
-                o << indent << "if\n" << indent << ":: (" << row.guard << ") -> fired = " << r << "; " << m(c) << " = "
-                  << row.target << (st(row.target).composite ? "; enter" + num(row.target) + "()" : "") << "\n"
-                  << indent << ":: else ->\n";
-                indent += "  ";
-            }
-            o << indent << "skip\n";
-            for (std::size_t i = rows.size(); i-- > 0;) o << std::string(6 + 2 * i, ' ') << "fi\n";
-        }
-        o << "    :: else -> skip\n    fi\n  :: else -> skip\n  fi\n}\n";
-    }
-
-    void leaf_of(int c, const std::string& indent) {
-        o << indent << "if\n";
-        for (int k : st(c).children) {
-            o << indent << ":: " << m(c) << " == " << k << " ->";
-            if (st(k).composite) {
-                o << "\n";
-                leaf_of(k, indent + "  ");
-            } else {
-                o << " leaf = " << k << "\n";
-            }
-        }
-        o << indent << "fi\n";
-    }
-
-    std::string active(int c) const { // the composite c is active
-        std::string s;
-        for (int a = c; a > 0; a = st(a).parent) s += (s.empty() ? "" : " && ") + m(st(a).parent) + " == " + num(a);
-        return s.empty() ? "true" : s;
-    }
+    std::string active(int c) const;
+    // declarations and macros
+    void declarations();
+    void set_macros();
+    void row_macros();
+    // the chart's inlines
+    void enter_inline(int c);
+    void step_inline(int c);
+    void leaf_of(int c, const std::string& indent);
+    void chart_inlines();
+    // the environment
+    void choose_inputs();
+    void remember();
+    void freeze();
+    // the robot process
+    void robot();
+    void tick_facts();
+    void forget();
+    // the claims
+    void conflict_asserts();
+    void invariant_asserts();
+    void ltl_claims();
 };
 
-} // namespace
-
-std::string promela_switch(const std::string& check_name) {
-    std::string s = "CHECK_";
-    for (char ch : check_name) s += ch == '.' || ch == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    return s;
+// The composite c is active: "m0 == 2 && m2 == 5" ("true" for the root).
+std::string Writer::active(int c) const {
+    std::string s;
+    for (int a = c; a > 0; a = st(a).parent) s += (s.empty() ? "" : " && ") + m(st(a).parent) + " == " + num(a);
+    return s.empty() ? "true" : s;
 }
 
-std::string to_promela(const ChartGraph& g) {
-    Writer w{g, {}};
-    auto& o = w.o;
+// --- declarations: the inputs, what the environment remembers, the chart's configuration ---
+void Writer::declarations() {
     o << "/* forager: chart '" << g.name << "' as Promela, generated from its Boost.MSM transition table.\n"
       << "   States are numbered as in `forager summary`; rows as in the table (see verify/promela.hpp). */\n\n";
     o << "/* inputs: the predicate valuation of one tick */\n";
@@ -116,16 +84,15 @@ std::string to_promela(const ChartGraph& g) {
     o << "byte leaf, before;\nshort fired;\n"
       << "/* what the last tick did, for the ltl formulas */\n"
       << "bool s_fair, s_time, s_hive_line, homing, dl_hold, l1_hold, l2_hold, fair_tick;\nbyte fc;\n\n";
+}
 
+// --- macros: the named guards, then sets of leaves (by phase, ways home, timer) and of rows (progress) ---
+void Writer::set_macros() {
     o << "/* named guards */\n";
     for (const auto& n : g.named) o << "#define " << n.name << " (" << n.expr << ")\n";
     o << "\n/* leaves by phase, ways home, and the progress rows */\n";
-    for (Phase ph : {Phase::Wander, Phase::Backoff, Phase::Turn, Phase::Grasp, Phase::Straight, Phase::EdgeFollow,
-                     Phase::Align, Phase::FollowOut, Phase::Release, Phase::Rest, Phase::Stopped}) {
-        std::string name = phase_name(ph);
-        std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
-        o << "#define IS_" << name << "(x) " << set_macro(g, [ph](const StateInfo& s) { return s.phase == ph; }) << "\n";
-    }
+    for (Phase ph : kAllPhases)
+        o << "#define IS_" << upper(phase_name(ph)) << "(x) " << set_macro(g, [ph](const StateInfo& s) { return s.phase == ph; }) << "\n";
     o << "#define STILL(x) " << set_macro(g, [](const StateInfo& s) { return !wheels_turn(s.phase); }) << "\n";
     const ChartFacts facts(g);
     o << "#define HOMING(x) "
@@ -133,39 +100,104 @@ std::string to_promela(const ChartGraph& g) {
     o << "#define BATTERY_LOW(x) " << set_macro(g, [](const StateInfo& s) { return s.mission == Mission::BatteryLow; }) << "\n";
     std::string progress;
     for (std::size_t r = 0; r < g.rows.size(); ++r)
-        if (facts.progress[r]) progress += (progress.empty() ? "" : " || ") + std::string("x == ") + num(static_cast<int>(r));
+        if (facts.progress[r]) add_or(progress, "x == " + num(static_cast<int>(r)));
     o << "#define PROGRESS(x) " << (progress.empty() ? "false" : "(" + progress + ")") << "\n";
     // Each timer and the leaves it runs in, from core's timer_of (the table sense() uses).
     std::string timed, timer_now;
     for (Pred t : kTimers) {
         const std::string leaves = set_macro(g, [t](const StateInfo& s) { return !s.composite && timer_of(s.phase) == t; });
         o << "#define TIMER_" << pred_name(t) << "(x) " << leaves << "\n";
-        timed += (timed.empty() ? "" : " || ") + std::string("TIMER_") + pred_name(t) + "(x)";
-        timer_now += (timer_now.empty() ? "" : " || ") + std::string("(TIMER_") + pred_name(t) + "(x) && " + pred_name(t) + ")";
+        add_or(timed, std::string("TIMER_") + pred_name(t) + "(x)");
+        add_or(timer_now, std::string("(TIMER_") + pred_name(t) + "(x) && " + pred_name(t) + ")");
     }
     o << "#define TIMED(x) (" << timed << ")\n"
       << "#define TIMER_NOW(x) (" << timer_now << ")\n";
+}
+
+// --- macros: whether the row that fired needed the edge ---
+void Writer::row_macros() {
     // Row guards with edge forced false: did the edge cause the row?
     std::string noedge;
     const std::regex edge_word("\\bedge\\b");
     for (std::size_t r = 0; r < g.rows.size(); ++r)
         if (g.rows[r].support & bit(Pred::edge))
-            noedge += (noedge.empty() ? "" : " || ") + std::string("(fired == ") + num(static_cast<int>(r)) + " && (" +
-                      std::regex_replace(g.rows[r].guard_expanded, edge_word, "false") + "))";
+            add_or(noedge, "(fired == " + num(static_cast<int>(r)) + " && (" +
+                               std::regex_replace(g.rows[r].guard_expanded, edge_word, "false") + "))");
     o << "#define FIRED_WITHOUT_EDGE (" << (noedge.empty() ? "false" : noedge) << ")\n\n";
+}
 
-    for (std::size_t c = 0; c < g.states.size(); ++c)
-        if (g.states[c].composite && c != 0) w.enter_inline(static_cast<int>(c));
-    o << "inline enter0() {\n  m0 = " << g.states[0].initial_child << ";\n";
-    if (g.states[static_cast<std::size_t>(g.states[0].initial_child)].composite) o << "  enter" << g.states[0].initial_child << "();\n";
+// --- the chart: per composite an enter and a step inline, and find_leaf ---
+void Writer::enter_inline(int c) {
+    o << "inline enter" << c << "() {\n  " << m(c) << " = " << st(c).initial_child << ";\n";
+    if (st(st(c).initial_child).composite) o << "  enter" << st(c).initial_child << "();\n";
     o << "}\n";
+}
+
+// MSM: the active submachine sees the tick first; only if no row fired
+// inside it are this table's rows tried, the last row of a source first.
+void Writer::step_inline(int c) {
+    const auto& s = st(c);
+    o << "inline step" << c << "() {\n";
+    bool any_child = false;
+    for (int k : s.children) any_child = any_child || st(k).composite;
+    if (any_child) {
+        o << "  if\n";
+        for (int k : s.children)
+            if (st(k).composite) o << "  :: " << m(c) << " == " << k << " -> step" << k << "()\n";
+        o << "  :: else -> skip\n  fi;\n";
+    }
+    o << "  if\n  :: fired < 0 ->\n    if\n";
+    for (int src : s.children) {
+        std::vector<int> rows;
+        for (int r : s.rows)
+            if (g.rows[static_cast<std::size_t>(r)].source == src) rows.push_back(r);
+        if (rows.empty()) continue;
+        std::reverse(rows.begin(), rows.end());
+        o << "    :: " << m(c) << " == " << src << " ->\n";
+        std::string indent = "      ";
+        for (int r : rows) {
+            const auto& row = g.rows[static_cast<std::size_t>(r)];
+            o << indent << "if\n" << indent << ":: (" << row.guard << ") -> fired = " << r << "; " << m(c) << " = "
+              << row.target << (st(row.target).composite ? "; enter" + num(row.target) + "()" : "") << "\n"
+              << indent << ":: else ->\n";
+            indent += "  ";
+        }
+        o << indent << "skip\n";
+        for (std::size_t i = rows.size(); i-- > 0;) o << std::string(6 + 2 * i, ' ') << "fi\n";
+    }
+    o << "    :: else -> skip\n    fi\n  :: else -> skip\n  fi\n}\n";
+}
+
+// find_leaf's body: down the active children of c to the active leaf.
+void Writer::leaf_of(int c, const std::string& indent) {
+    o << indent << "if\n";
+    for (int k : st(c).children) {
+        o << indent << ":: " << m(c) << " == " << k << " ->";
+        if (st(k).composite) {
+            o << "\n";
+            leaf_of(k, indent + "  ");
+        } else {
+            o << " leaf = " << k << "\n";
+        }
+    }
+    o << indent << "fi\n";
+}
+
+// The root's enter0 after the inner ones, as the model always had it.
+void Writer::chart_inlines() {
+    for (std::size_t c = 1; c < g.states.size(); ++c)
+        if (g.states[c].composite) enter_inline(static_cast<int>(c));
+    enter_inline(0);
     // Inner machines first in the file: Promela inlines expand textually.
     for (std::size_t c = g.states.size(); c-- > 0;)
-        if (g.states[c].composite) w.step_inline(static_cast<int>(c));
+        if (g.states[c].composite) step_inline(static_cast<int>(c));
     o << "inline find_leaf() {\n";
-    w.leaf_of(0, "  ");
+    leaf_of(0, "  ");
     o << "}\n\n";
+}
 
+// --- the environment: one tick's inputs, and what it remembers after the tick ---
+void Writer::choose_inputs() {
     o << "/* choose one tick's inputs, as verify/model.cpp admits them */\n"
       << "inline choose_inputs() {\n"
       << "  if\n  :: frozen -> obj = f_obj; edge = f_edge; touch = f_touch; hive = f_hive; near_hive = f_near_hive\n"
@@ -185,25 +217,10 @@ std::string to_promela(const ChartGraph& g) {
         o << "    :: TIMER_" << n << "(leaf) -> if :: e_elapsed -> " << n << " = true :: else -> if :: " << n << " = true :: skip fi fi\n";
     }
     o << "    :: else -> skip\n    fi\n  fi\n}\n\n";
+}
 
-    o << "active proctype robot() {\n  enter0();\n  find_leaf();\n  do\n  :: atomic {\n"
-      << "    choose_inputs();\n    before = leaf;\n";
-    o << "#ifdef CHECK_CONFLICT\n";
-    for (std::size_t c = 0; c < g.states.size(); ++c) {
-        const auto& s = g.states[c];
-        if (!s.composite) continue;
-        for (std::size_t a = 0; a < s.rows.size(); ++a)
-            for (std::size_t b = a + 1; b < s.rows.size(); ++b) {
-                const auto& ra = g.rows[static_cast<std::size_t>(s.rows[a])];
-                const auto& rb = g.rows[static_cast<std::size_t>(s.rows[b])];
-                if (ra.source != rb.source) continue;
-                o << "    assert(!(" << w.active(static_cast<int>(c)) << " && " << m(static_cast<int>(c)) << " == "
-                  << ra.source << " && (" << ra.guard << ") && (" << rb.guard << ")));\n";
-            }
-    }
-    o << "#endif\n";
-    o << "    fired = -1;\n    step0();\n    find_leaf();\n"
-      << "    /* what the environment remembers now */\n"
+void Writer::remember() {
+    o << "    /* what the environment remembers now */\n"
       << "    e_batt = batt_low;\n"
       << "    e_reset = fired >= 0 && IS_REST(before) && !IS_REST(leaf);\n"
       << "    e_work = work_over && !e_reset;\n"
@@ -211,8 +228,36 @@ std::string to_promela(const ChartGraph& g) {
       << "    e_fresh = fired >= 0;\n"
       << "    if\n    :: fired >= 0 && IS_GRASP(before) -> e_holding = obj\n"
       << "    :: fired >= 0 && IS_RELEASE(before) -> e_holding = false\n"
-      << "    :: else -> e_holding = e_holding && obj\n    fi;\n"
-      << "    /* the tick, as the ltl formulas see it */\n"
+      << "    :: else -> e_holding = e_holding && obj\n    fi;\n";
+}
+
+// Livelock's world: from any tick with the battery fine and work time not over
+// the inputs may stay as they are for good.
+void Writer::freeze() {
+    o << "    /* the world may freeze from here on (battery fine, work time not over) */\n"
+      << "    if\n    :: !frozen && !e_batt && !e_work -> frozen = true; f_obj = obj; f_edge = edge; f_touch = touch; f_hive = hive; f_near_hive = near_hive\n"
+      << "    :: true -> skip\n    fi;\n";
+}
+
+// --- the robot process: one atomic tick per iteration ---
+void Writer::robot() {
+    o << "active proctype robot() {\n  enter0();\n  find_leaf();\n  do\n  :: atomic {\n"
+      << "    choose_inputs();\n    before = leaf;\n";
+    conflict_asserts();
+    o << "    fired = -1;\n    step0();\n    find_leaf();\n";
+    remember();
+    tick_facts();
+    invariant_asserts();
+    freeze();
+    forget();
+    o << "\n  };\n"
+      << "  /* a trap is a frozen cycle of firing, non-progress rows: everything else is progress */\n"
+      << "  if\n  :: !frozen || fired < 0 || PROGRESS(fired) -> progress: skip\n  :: else -> skip\n  fi\n  od\n}\n\n";
+}
+
+// What the tick did, for the ltl formulas and their fairness.
+void Writer::tick_facts() {
+    o << "    /* the tick, as the ltl formulas see it */\n"
       << "    s_fair = !(fired < 0 && TIMED(before) && !TIMER_NOW(before));\n"
       << "    s_time = work_over || (fired >= 0 && IS_REST(before));\n"
       << "    s_hive_line = IS_EDGEFOLLOW(before) && hive;\n"
@@ -224,14 +269,12 @@ std::string to_promela(const ChartGraph& g) {
       << "    fair_tick = false;\n"
       << "    if :: fc == 0 && s_fair -> fc = 1 :: else -> skip fi;\n"
       << "    if :: fc == 1 && s_time -> fc = 2 :: else -> skip fi;\n"
-      << "    if :: fc == 2 && (!homing || s_hive_line) -> fc = 0; fair_tick = true :: else -> skip fi;\n"
-      << "    /* invariants */\n";
-    for (const Invariant& inv : invariants())
-        o << "#ifdef " << promela_switch(inv.name) << "\n    assert(!(" << inv.promela << "));\n#endif\n";
-    o << "    /* the world may freeze from here on (battery fine, work time not over) */\n"
-      << "    if\n    :: !frozen && !e_batt && !e_work -> frozen = true; f_obj = obj; f_edge = edge; f_touch = touch; f_hive = hive; f_near_hive = near_hive\n"
-      << "    :: true -> skip\n    fi;\n"
-      << "    /* inputs live for one tick only: forget them (a smaller state space) */\n    ";
+      << "    if :: fc == 2 && (!homing || s_hive_line) -> fc = 0; fair_tick = true :: else -> skip fi;\n";
+}
+
+// The tick's inputs and the children of inactive submachines, cleared: fewer SPIN states.
+void Writer::forget() {
+    o << "    /* inputs live for one tick only: forget them (a smaller state space) */\n    ";
     for (Pred p : kAllPreds) o << pred_name(p) << " = false; ";
     o << "before = 0;\n";
     // An inactive submachine is entered afresh (no history), so its stale
@@ -239,14 +282,58 @@ std::string to_promela(const ChartGraph& g) {
     o << "   ";
     for (std::size_t c = 1; c < g.states.size(); ++c)
         if (g.states[c].composite)
-            o << " if :: !(" << w.active(static_cast<int>(c)) << ") -> " << m(static_cast<int>(c)) << " = 0 :: else -> skip fi;";
-    o << "\n  };\n"
-      << "  /* a trap is a frozen cycle of firing, non-progress rows: everything else is progress */\n"
-      << "  if\n  :: !frozen || fired < 0 || PROGRESS(fired) -> progress: skip\n  :: else -> skip\n  fi\n  od\n}\n\n";
+            o << " if :: !(" << active(static_cast<int>(c)) << ") -> " << m(static_cast<int>(c)) << " = 0 :: else -> skip fi;";
+}
+
+// --- the claims: asserts behind -D switches, and the ltl formulas ---
+// Conflict: two rows of one source in one active table both enabled.
+void Writer::conflict_asserts() {
+    o << "#ifdef " << promela_switch("conflict") << "\n";
+    for (std::size_t c = 0; c < g.states.size(); ++c) {
+        const auto& s = g.states[c];
+        if (!s.composite) continue;
+        for (std::size_t a = 0; a < s.rows.size(); ++a)
+            for (std::size_t b = a + 1; b < s.rows.size(); ++b) {
+                const auto& ra = g.rows[static_cast<std::size_t>(s.rows[a])];
+                const auto& rb = g.rows[static_cast<std::size_t>(s.rows[b])];
+                if (ra.source != rb.source) continue;
+                o << "    assert(!(" << active(static_cast<int>(c)) << " && " << m(static_cast<int>(c)) << " == " << ra.source
+                  << " && (" << ra.guard << ") && (" << rb.guard << ")));\n";
+            }
+    }
+    o << "#endif\n";
+}
+
+void Writer::invariant_asserts() {
+    o << "    /* invariants */\n";
+    for (const Invariant& inv : invariants())
+        o << "#ifdef " << promela_switch(inv.name) << "\n    assert(!(" << inv.promela << "));\n#endif\n";
+}
+
+void Writer::ltl_claims() {
     o << "ltl deadlock { ! <>[] dl_hold }\n"
       << "ltl live_grasp { []<> fair_tick -> ! <>[] l1_hold }\n"
       << "ltl live_battery { []<> fair_tick -> ! <>[] l2_hold }\n";
-    return o.str();
+}
+
+} // namespace
+
+std::string promela_switch(const std::string& check_name) {
+    std::string s = "CHECK_";
+    for (char ch : check_name) s += ch == '.' || ch == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return s;
+}
+
+std::string to_promela(const ChartGraph& g) {
+    Writer w{g, {}};
+    w.declarations();
+    w.set_macros();
+    w.row_macros();
+    w.chart_inlines();
+    w.choose_inputs();
+    w.robot();
+    w.ltl_claims();
+    return w.o.str();
 }
 
 } // namespace forager::verify

@@ -19,6 +19,11 @@ enum class Phase : std::uint8_t {
     Stopped,    // motors off for good (battery low, at home)
 };
 
+// Every phase, in enum order: for tables that list them all.
+inline constexpr Phase kAllPhases[] = {Phase::Wander,   Phase::Backoff,    Phase::Turn,  Phase::Grasp,
+                                       Phase::Straight, Phase::EdgeFollow, Phase::Align, Phase::FollowOut,
+                                       Phase::Release,  Phase::Rest,       Phase::Stopped};
+
 // The four advanced behaviors of Table 1, plus the paper's strategy for
 // getting out of the home area (section 4: back off, then turn).
 enum class Mission : std::uint8_t { Search, CollectObject, ReturnToHive, BatteryLow, ExitHome };
