@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 
+#include "verify/invariants.hpp"
+
 namespace forager::verify {
 namespace {
 
@@ -220,6 +222,30 @@ Trace lasso(const Ctx& c, const std::vector<int>& comp, int id, const std::vecto
     return t;
 }
 
+// The frozen worlds: every valuation of the sensors alone that can hold,
+// in order of how much they hold, so the story is the simplest.
+std::vector<std::uint16_t> frozen_worlds(std::uint16_t sensors) {
+    std::vector<std::uint16_t> worlds;
+    for (unsigned b = 0; b < kValuations; ++b)
+        if ((b & ~sensors) == 0 && sensors_agree(Predicates{static_cast<std::uint16_t>(b)})) worlds.push_back(static_cast<std::uint16_t>(b));
+    std::stable_sort(worlds.begin(), worlds.end(),
+                     [](std::uint16_t a, std::uint16_t b) { return __builtin_popcount(a) < __builtin_popcount(b); });
+    return worlds;
+}
+
+// The simplest of the frozen worlds that trap a cycle, those no smaller one
+// does: "{obj} or {touch}".
+std::string simplest_worlds(const std::vector<std::uint16_t>& traps) {
+    std::string simplest;
+    for (std::uint16_t w : traps) {
+        const bool minimal = std::none_of(traps.begin(), traps.end(), [w](std::uint16_t u) {
+            return u != w && (u & w) == u;
+        });
+        if (minimal) simplest += (simplest.empty() ? "" : " or ") + std::string("{") + to_string(Predicates{w}) + "}";
+    }
+    return simplest;
+}
+
 // --- trapped: transitions fire forever in a frozen world, no progress ---
 CheckResult livelock(const Ctx& c) {
     CheckResult r{"livelock",
@@ -229,12 +255,7 @@ CheckResult livelock(const Ctx& c) {
     const std::uint16_t sensors = bit(Pred::obj) | bit(Pred::edge) | bit(Pred::touch) | bit(Pred::hive) | bit(Pred::near_hive);
     std::map<std::set<int>, std::size_t> reported; // trapped leaves -> finding
     std::vector<std::vector<std::uint16_t>> worlds_of; // per finding: the frozen worlds that trap it
-    // Frozen worlds in order of how much they hold, so the story is the simplest.
-    std::vector<std::uint16_t> worlds;
-    for (unsigned b = 0; b < kValuations; ++b)
-        if ((b & ~sensors) == 0 && sensors_agree(Predicates{static_cast<std::uint16_t>(b)})) worlds.push_back(static_cast<std::uint16_t>(b));
-    std::stable_sort(worlds.begin(), worlds.end(),
-                     [](std::uint16_t a, std::uint16_t b) { return __builtin_popcount(a) < __builtin_popcount(b); });
+    const std::vector<std::uint16_t> worlds = frozen_worlds(sensors);
     for (std::uint16_t world : worlds) {
         const EdgeFilter keep = [&](const Edge& e) {
             return e.row >= 0 && !c.f.progress[static_cast<std::size_t>(e.row)] && (e.v.bits & sensors) == world &&
@@ -266,67 +287,15 @@ CheckResult livelock(const Ctx& c) {
             r.findings.push_back(f);
         }
     }
-    // Name the simplest frozen worlds that trap it: those no smaller one does.
-    for (std::size_t i = 0; i < r.findings.size(); ++i) {
-        const auto& traps = worlds_of[i];
-        std::string simplest;
-        for (std::uint16_t w : traps) {
-            const bool minimal = std::none_of(traps.begin(), traps.end(), [w](std::uint16_t u) {
-                return u != w && (u & w) == u;
-            });
-            if (minimal) simplest += (simplest.empty() ? "" : " or ") + std::string("{") + to_string(Predicates{w}) + "}";
-        }
-        r.findings[i].summary += " while " + simplest + " stays sensed (" + std::to_string(traps.size()) +
+    // Name the simplest frozen worlds that trap it.
+    for (std::size_t i = 0; i < r.findings.size(); ++i)
+        r.findings[i].summary += " while " + simplest_worlds(worlds_of[i]) + " stays sensed (" + std::to_string(worlds_of[i].size()) +
                                  " of " + std::to_string(worlds.size()) + " frozen worlds trap it), battery fine, work time not over: the same "
                                  "transitions fire forever";
-    }
     return r;
 }
 
-// --- invariants, on every explored step ---
-struct Invariant {
-    const char* name;
-    const char* title;
-    std::function<bool(const Ctx&, const Edge&)> broken;
-    const char* what;
-};
-
-std::vector<Invariant> invariants() {
-    return {
-        {"inv.no-wander-holding", "never wander while holding an object (grasped, still seen, not yet released)",
-         [](const Ctx& c, const Edge& e) {
-             return c.phase_at(e.to) == Phase::Wander && c.node(e.to).env.holding;
-         },
-         "wanders holding an object"},
-        {"inv.battery-heads-home", "battery low -> on the way home or stopped, within one step",
-         [](const Ctx& c, const Edge& e) {
-             const int leaf = c.node(e.to).leaf;
-             return e.v[Pred::batt_low] && c.f.mission(leaf) != Mission::BatteryLow && !c.f.heads_home[static_cast<std::size_t>(leaf)];
-         },
-         "battery low, yet not heading home"},
-        {"inv.release-at-hive", "an object is released only when the hive is detected",
-         [](const Ctx& c, const Edge& e) {
-             return e.row >= 0 && c.phase_at(e.to) == Phase::Release && c.phase_at(e.from) != Phase::Release &&
-                    e.v[Pred::obj] && !e.v[Pred::hive];
-         },
-         "releases the object away from the hive"},
-        {"inv.rest-at-home", "rest only at home (hive detected)",
-         [](const Ctx& c, const Edge& e) {
-             return e.row >= 0 && c.phase_at(e.to) == Phase::Rest && c.phase_at(e.from) != Phase::Rest && !e.v[Pred::hive];
-         },
-         "rests away from the hive"},
-        {"inv.no-backoff-restart-by-edge", "a backoff is never restarted by an edge while already backing off",
-         [](const Ctx& c, const Edge& e) {
-             if (e.row < 0 || c.phase_at(e.from) != Phase::Backoff || c.phase_at(e.to) != Phase::Backoff) return false;
-             const auto& row = c.f.g.rows[static_cast<std::size_t>(e.row)];
-             Predicates without = e.v;
-             without.set(Pred::edge, false);
-             return e.v[Pred::edge] && !row.eval(without);
-         },
-         "backs off again because of an edge, mid-backoff"},
-    };
-}
-
+// --- invariants, on every explored step (the list: verify/invariants.cpp) ---
 std::vector<CheckResult> check_invariants(const Ctx& c) {
     std::vector<CheckResult> out;
     for (const auto& inv : invariants()) {
@@ -334,7 +303,7 @@ std::vector<CheckResult> check_invariants(const Ctx& c) {
         std::set<int> rows; // one finding per row that breaks it (or per state when no row fired)
         for (std::size_t ei = 0; ei < c.g.edges.size(); ++ei) {
             const Edge& e = c.g.edges[ei];
-            if (!inv.broken(c, e)) continue;
+            if (!inv.broken(c.f, c.g, e)) continue;
             const int key = e.row >= 0 ? e.row : -1 - c.node(e.to).leaf;
             if (!rows.insert(key).second) continue;
             Finding f;
