@@ -11,6 +11,14 @@ add_library(forager_core STATIC
 target_include_directories(forager_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_core PRIVATE forager_warnings)
 
+# The command-line checks forager and forager-ev3 share: numeric options
+# (finite, in range) and the --wander/--exit-home strategies.
+add_library(forager_options STATIC
+  options/numeric.cpp
+  options/strategy.cpp)
+target_include_directories(forager_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(forager_options PUBLIC forager_core CLI11::CLI11 PRIVATE forager_warnings)
+
 # forager-ev3 and its hardware layer; a cross build (the brick) stops here.
 add_subdirectory(ev3)
 if(CMAKE_CROSSCOMPILING)
@@ -24,5 +32,5 @@ add_executable(forager
   cli/cmd_check.cpp
   cli/cmd_sim.cpp
   cli/cmd_sweep.cpp
-  cli/fault_options.cpp)
-target_link_libraries(forager PRIVATE forager_sim forager_verify forager_charts forager_core CLI11::CLI11 forager_warnings)
+  cli/mission_options.cpp)
+target_link_libraries(forager PRIVATE forager_sim forager_verify forager_charts forager_core forager_options CLI11::CLI11 forager_warnings)

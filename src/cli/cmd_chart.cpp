@@ -6,6 +6,7 @@
 
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
+#include "options/strategy.hpp"
 #include "statecharts/chart.hpp"
 #include "statecharts/dot.hpp"
 #include "verify/trace.hpp"
@@ -16,18 +17,6 @@ CLI::Option* add_chart_option(CLI::App& app, std::string& chart) {
     return app.add_option("--chart", chart, "which chart: paper (the negotiators as written) or fixed")
         ->check(CLI::IsMember(chart_names()))
         ->capture_default_str();
-}
-
-CLI::Option* add_exit_home_option(CLI::App& app, std::optional<ExitMode>& exit) {
-    return app
-        .add_option_function<std::string>(
-            "--exit-home",
-            [&exit](const std::string& v) {
-                exit = v == exit_mode_name(ExitMode::EdgeFollow) ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
-            },
-            "leaving home: backoff-turn (the paper's final strategy, default) or edge-follow (its first: follow the "
-            "line away for exit_follow_s)")
-        ->check(CLI::IsMember({exit_mode_name(ExitMode::BackoffTurn), exit_mode_name(ExitMode::EdgeFollow)}));
 }
 
 namespace {
@@ -54,7 +43,7 @@ Run add_dot(CLI::App& app) {
     struct Opts { std::string chart = "fixed"; std::string out; std::string highlight; std::optional<ExitMode> exit; };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
-    add_exit_home_option(*cmd, o->exit);
+    options::add_exit_home_option(*cmd, o->exit);
     cmd->add_option("-o,--output", o->out, "write to FILE instead of standard output");
     cmd->add_option("--highlight", o->highlight, "colour the path of a counterexample TRACE.json (forager check --trace-dir)");
     return [cmd, o]() -> int {
@@ -78,7 +67,7 @@ Run add_summary(CLI::App& app) {
     struct Opts { std::string chart = "fixed"; std::optional<ExitMode> exit; };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
-    add_exit_home_option(*cmd, o->exit);
+    options::add_exit_home_option(*cmd, o->exit);
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
         std::cout << summary(make_chart(o->chart, o->exit.value_or(ExitMode::BackoffTurn))->graph());

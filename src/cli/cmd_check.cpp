@@ -4,6 +4,8 @@
 
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
+#include "options/numeric.hpp"
+#include "options/strategy.hpp"
 #include "statecharts/chart.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
@@ -22,13 +24,15 @@ Run add_check(CLI::App& app) {
     };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->chart);
-    add_exit_home_option(*cmd, o->exit);
+    options::add_exit_home_option(*cmd, o->exit);
     cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
     cmd->add_option("--promela", o->promela,
                     "also write the chart as a Promela model to FILE; SPIN then gives the verdict, so the command "
                     "exits 0 once the model is written (chain it: ... --promela p.pml && spin -a p.pml)");
     cmd->add_option("--trace-dir", o->trace_dir, "write each counterexample as a JSON trace into DIR");
-    cmd->add_option("--traces", o->traces, "counterexamples printed per violated check")->check(CLI::NonNegativeNumber)->capture_default_str();
+    cmd->add_option("--traces", o->traces, "counterexamples printed per violated check")
+        ->check(options::integer_in(0, 10000))
+        ->capture_default_str();
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
         const auto chart = make_chart(o->chart, o->exit.value_or(ExitMode::BackoffTurn));

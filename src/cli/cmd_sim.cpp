@@ -1,10 +1,10 @@
 // forager sim: one mission in the Box2D arena, driven by the real controller.
-#include <cmath>
-#include <cstdlib>
 #include <iostream>
 
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
+#include "options/numeric.hpp"
+#include "options/strategy.hpp"
 #include "sim/mission.hpp"
 #include "sim/report.hpp"
 #include "sim/replay_html.hpp"
@@ -19,34 +19,24 @@ Run add_sim(CLI::App& app) {
         sim::MissionOptions mission;
         std::uint64_t seed = 1;
         std::string json;
-        std::string scenario, svg, html, wander;
+        std::string scenario, svg, html;
+        std::optional<WanderMode> wander;
         std::optional<ExitMode> exit;
     };
     auto o = std::make_shared<Opts>();
     add_chart_option(*cmd, o->mission.chart);
     auto* seed = cmd->add_option("--seed", o->seed, "arena layout, wandering and sensor noise (overrides the scenario's)")
-                     ->check(CLI::NonNegativeNumber)
+                     ->check(options::seed())
                      ->capture_default_str();
     cmd->add_option("--scenario", o->scenario, "a TOML scenario file (scenarios/*.toml); default: the paper's mission")
         ->check(CLI::ExistingFile);
-    // CLI11's number checks let NaN through: a duration must be finite and positive.
-    const CLI::Validator seconds(
-        [](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            return (end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0) ? ""
-                                                                                   : "must be a finite number of seconds > 0";
-        },
-        "SECONDS");
-    auto* duration = cmd->add_option("--duration", o->mission.duration_s, "simulated seconds at most (overrides the scenario's)")
-                         ->check(seconds)
+    auto* duration = add_duration_option(*cmd, o->mission.duration_s, "simulated seconds at most (overrides the scenario's)")
                          ->capture_default_str();
     cmd->add_option("--trace", o->mission.trace_csv, "write one CSV row per control tick to FILE");
     cmd->add_option("--json", o->json, "also write the report as JSON to FILE");
     add_fault_options(*cmd, o->mission.faults);
-    cmd->add_option("--wander", o->wander, "strategy: motor-power (the paper's final, default) or random (forward/left/right moves, its first)")
-        ->check(CLI::IsMember({"motor-power", "random"}));
-    add_exit_home_option(*cmd, o->exit);
+    options::add_wander_option(*cmd, o->wander);
+    options::add_exit_home_option(*cmd, o->exit);
     cmd->add_option("--svg", o->svg, "draw the arena and the robot's path, coloured by state, to FILE");
     cmd->add_option("--html", o->html, "write a self-contained replay page to FILE (open it in a browser)");
     return [cmd, o, seed, duration]() -> int {
@@ -55,7 +45,7 @@ Run add_sim(CLI::App& app) {
         sim::Scenario sc = o->scenario.empty() ? sim::default_scenario(o->seed)
                                                      : sim::load_scenario(o->scenario, seed_override);
         if (duration->count() == 0) o->mission.duration_s = sc.duration_s;
-        if (o->wander == "random") sc.params.wander = WanderMode::RandomMoves;
+        if (o->wander) sc.params.wander = *o->wander;
         if (o->exit) sc.params.exit_home = *o->exit;
         if (!o->svg.empty() || !o->html.empty()) o->mission.record_every_s = 0.1;
         // Every output is checked before the mission writes its trace: all or nothing.
@@ -81,7 +71,8 @@ Run add_replay(CLI::App& app) {
     auto o = std::make_shared<Opts>();
     cmd->add_option("trace", o->trace, "TRACE.csv")->required()->check(CLI::ExistingFile);
     cmd->add_option("--html", o->html, "the page to write")->required();
-    auto* seed = cmd->add_option("--seed", o->seed, "draw the default arena of this seed under a simulated trace");
+    auto* seed = cmd->add_option("--seed", o->seed, "draw the default arena of this seed under a simulated trace")
+                     ->check(options::seed());
     auto* scenario = cmd->add_option("--scenario", o->scenario, "draw this scenario's arena under a simulated trace")->check(CLI::ExistingFile);
     seed->excludes(scenario);
     return [cmd, o, seed, scenario]() -> int {

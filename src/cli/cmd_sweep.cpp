@@ -6,11 +6,13 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <regex>
+#include <limits>
 #include <thread>
 
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
+#include "options/numeric.hpp"
+#include "options/strategy.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"
 
@@ -27,48 +29,57 @@ void draw_progress(const sim::SweepProgress& p) {
                  width - filled, "", p.done, p.total, p.elapsed_s, eta);
     std::fflush(stderr);
 }
+
+// "A-B" or "I/N" (the `form`): two integers in [lo, hi], the first at most the
+// second (the `order`), or a CLI::ValidationError naming the option and what is wrong.
+std::pair<long long, long long> ordered_pair(const char* option, const std::string& text, char sep, long long lo, long long hi,
+                                             const char* form, const char* order) {
+    const auto check = [lo, hi](const std::string& s) { return options::check_integer(s, lo, hi); };
+    const auto [a, b] = options::read_pair(option, text, sep, check, form);
+    const long long first = std::stoll(a), second = std::stoll(b);
+    if (first > second) throw CLI::ValidationError(option, "'" + text + "' is not " + form + " with " + order);
+    return {first, second};
+}
 } // namespace
 
 Run add_sweep(CLI::App& app) {
     auto* cmd = app.add_subcommand("sweep", "run one mission per seed, in parallel, one JSON line each (resumes)");
-    struct Opts {
-        sim::SweepOptions sweep;
-        std::string seeds, shard = "1/1";
-    };
-    auto o = std::make_shared<Opts>();
-    cmd->add_option("--seeds", o->seeds, "seed range A-B (inclusive)")->required();
-    add_chart_option(*cmd, o->sweep.chart);
-    cmd->add_option("--scenario", o->sweep.scenario, "a TOML scenario file; default: the paper's mission")->check(CLI::ExistingFile);
-    cmd->add_option("--duration", o->sweep.duration_s, "simulated seconds per mission (default: the scenario's)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--jobs", o->sweep.jobs, "parallel missions (default: the machine's cores)")->check(CLI::Range(1, 1024));
-    cmd->add_option("--shard", o->shard, "I/N: run every N-th seed, starting at the I-th (cluster job arrays)")->capture_default_str();
-    add_fault_options(*cmd, o->sweep.faults);
+    auto o = std::make_shared<sim::SweepOptions>();
     cmd->add_option_function<std::string>(
-           "--wander", [o](const std::string& v) { o->sweep.wander = v == "random" ? WanderMode::RandomMoves : WanderMode::MotorPower; },
-           "strategy: motor-power (the paper's final, default) or random (forward/left/right moves, its first)")
-        ->check(CLI::IsMember({"motor-power", "random"}));
-    add_exit_home_option(*cmd, o->sweep.exit_home);
-    cmd->add_option("--out", o->sweep.out, "JSON-lines file; seeds already in it are skipped")->required();
+           "--seeds",
+           [o](const std::string& v) {
+               const auto [a, b] = ordered_pair("--seeds", v, '-', 0, std::numeric_limits<long long>::max(), "A-B", "A <= B");
+               o->first_seed = static_cast<std::uint64_t>(a);
+               o->last_seed = static_cast<std::uint64_t>(b);
+           },
+           "seed range A-B (inclusive)")
+        ->required();
+    add_chart_option(*cmd, o->chart);
+    cmd->add_option("--scenario", o->scenario, "a TOML scenario file; default: the paper's mission")->check(CLI::ExistingFile);
+    add_duration_option(*cmd, o->duration_s, "simulated seconds per mission (default: the scenario's)");
+    cmd->add_option("--jobs", o->jobs, "parallel missions (default: the machine's cores)")->check(options::integer_in(1, 1024));
+    cmd->add_option_function<std::string>(
+           "--shard",
+           [o](const std::string& v) {
+               const auto [i, n] = ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
+               o->shard_index = static_cast<int>(i);
+               o->shard_count = static_cast<int>(n);
+           },
+           "I/N: run every N-th seed, starting at the I-th (cluster job arrays)")
+        ->default_str("1/1");
+    add_fault_options(*cmd, o->faults);
+    options::add_wander_option(*cmd, o->wander);
+    options::add_exit_home_option(*cmd, o->exit_home);
+    cmd->add_option("--out", o->out, "JSON-lines file; seeds already in it are skipped")->required();
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
-        std::smatch m;
-        static const std::regex range(R"(^(\d{1,18})-(\d{1,18})$)"), shard(R"(^(\d{1,6})/(\d{1,6})$)");
-        if (!std::regex_match(o->seeds, m, range) || std::stoull(m[1]) > std::stoull(m[2]))
-            throw std::invalid_argument("--seeds: '" + o->seeds + "' is not A-B with A <= B");
-        o->sweep.first_seed = std::stoull(m[1]);
-        o->sweep.last_seed = std::stoull(m[2]);
-        if (!std::regex_match(o->shard, m, shard) || std::stoi(m[1]) < 1 || std::stoi(m[1]) > std::stoi(m[2]))
-            throw std::invalid_argument("--shard: '" + o->shard + "' is not I/N with 1 <= I <= N");
-        o->sweep.shard_index = std::stoi(m[1]);
-        o->sweep.shard_count = std::stoi(m[2]);
-        if (cmd->count("--jobs") == 0) o->sweep.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        if (cmd->count("--jobs") == 0) o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         g_stop.store(false);
         auto* previous = std::signal(SIGINT, on_sigint);
         const bool tty = isatty(STDERR_FILENO) != 0;
         std::size_t ran = 0;
         try {
-            ran = sim::run_sweep(o->sweep, g_stop, tty ? std::function<void(const sim::SweepProgress&)>(draw_progress) : nullptr);
+            ran = sim::run_sweep(*o, g_stop, tty ? std::function<void(const sim::SweepProgress&)>(draw_progress) : nullptr);
         } catch (...) {
             std::signal(SIGINT, previous);
             if (tty) std::fprintf(stderr, "\n");
@@ -76,7 +87,7 @@ Run add_sweep(CLI::App& app) {
         }
         std::signal(SIGINT, previous);
         if (tty) std::fprintf(stderr, "\n");
-        std::cerr << "forager sweep: " << ran << " missions written to " << o->sweep.out
+        std::cerr << "forager sweep: " << ran << " missions written to " << o->out
                   << (g_stop.load() ? " (interrupted: run the same command again to resume)" : "") << "\n";
         return g_stop.load() ? 130 : 0;
     };

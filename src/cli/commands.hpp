@@ -16,9 +16,9 @@ using Run = std::function<int()>;
 // A chart name option shared by the subcommands: --chart paper|fixed.
 CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
 
-// The exit-home strategy, which picks the chart's ExitHome submachine:
-// --exit-home backoff-turn|edge-follow (the paper's final and first strategies).
-CLI::Option* add_exit_home_option(CLI::App& app, std::optional<ExitMode>& exit);
+// --duration: simulated seconds of one mission, for sim and sweep alike: a
+// finite number in (0, 1e7], the range a scenario's duration_s may take too.
+CLI::Option* add_duration_option(CLI::App& app, double& seconds, const std::string& help);
 
 // Reads a JSON trace written by `forager check --trace-dir` (throws, naming the file).
 verify::Trace read_trace(const std::string& path, const ChartGraph& g);

@@ -1,5 +1,6 @@
-// forager: check, draw and (in later subcommands) simulate the stuff-collecting
-// robot's statechart. Exit codes: 0 ok, 1 a finding, 2 usage or input error.
+// forager: check and draw the stuff-collecting robot's statechart, simulate its
+// missions in the Box2D arena (one, or a sweep of seeds) and report them.
+// Exit codes: 0 ok, 1 a finding, 2 usage or input error.
 #include <exception>
 #include <iostream>
 #include <vector>

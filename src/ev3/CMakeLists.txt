@@ -16,6 +16,6 @@ target_link_libraries(forager_ev3 PUBLIC forager_core forager_charts PRIVATE for
 
 if(CMAKE_CROSSCOMPILING)
   add_executable(forager-ev3 main.cpp)
-  target_link_libraries(forager-ev3 PRIVATE forager_ev3 forager_charts forager_core CLI11::CLI11 forager_warnings)
+  target_link_libraries(forager-ev3 PRIVATE forager_ev3 forager_charts forager_core forager_options CLI11::CLI11 forager_warnings)
   install(TARGETS forager-ev3 RUNTIME DESTINATION bin)
 endif()

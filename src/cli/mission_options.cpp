@@ -1,0 +1,39 @@
+// The options forager sim and forager sweep share: the mission's duration and
+// fault injection.
+#include <string>
+
+#include "cli/commands.hpp"
+#include "options/numeric.hpp"
+#include "sim/mission.hpp"
+
+namespace forager::cli {
+
+CLI::Option* add_duration_option(CLI::App& app, double& seconds, const std::string& help) {
+    return app.add_option("--duration", seconds, help)->check(options::number_in({0.0, 1e7, true}, "seconds"));
+}
+
+void add_fault_options(CLI::App& app, sim::Faults& f) {
+    app.add_option("--noise", f.noise_scale, "fault: multiply the light and ultrasonic noise by K")
+        ->check(options::number_in({0.0, 1000.0}))->group("Faults");
+    app.add_option("--drop", f.drop_rate, "fault: chance P that a tick sees the previous readings again")
+        ->check(options::number_in({0.0, 1.0}))->group("Faults");
+    app.add_option_function<std::string>(
+           "--touch-stuck",
+           [&f](const std::string& v) {
+               const auto check = [](const std::string& s) { return options::check_number(s, {0.0, 1e7}, "seconds"); };
+               const auto [from, to] = options::read_pair("--touch-stuck", v, '-', check, "A-B seconds");
+               const double a = *options::parse_finite(from), b = *options::parse_finite(to);
+               if (a > b)
+                   throw CLI::ValidationError("--touch-stuck", "'" + v + "' is not A-B seconds with A <= B");
+               f.touch_stuck_from_s = a;
+               f.touch_stuck_to_s = b;
+           },
+           "fault: the touch sensor reads pressed from A to B seconds")
+        ->group("Faults");
+    app.add_option("--imbalance", f.motor_imbalance, "fault: the right wheel gets (1 - F) of its power")
+        ->check(options::number_in({-1.0, 1.0}))->group("Faults");
+    app.add_option("--battery", f.battery_start_mv, "fault: start the battery at MV millivolts")
+        ->check(options::number_in({1.0, 10000.0}, "millivolts"))->group("Faults");
+}
+
+} // namespace forager::cli
