@@ -4,14 +4,14 @@
 // device missing at start, 3 a device failed or vanished while running.
 // Whatever ends the run, every motor gets `command` = stop before exit.
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/controller.hpp"
@@ -21,6 +21,8 @@
 #include "ev3/safety.hpp"
 #include "ev3/sysfs.hpp"
 #include "ev3/trace_file.hpp"
+#include "options/numeric.hpp"
+#include "options/strategy.hpp"
 #include "statecharts/chart.hpp"
 
 namespace {
@@ -28,21 +30,38 @@ namespace {
 using namespace forager;
 using namespace forager::ev3;
 
+// What the command line asks for.
+struct Args {
+    std::string chart = "fixed";       // the statechart to run
+    std::string root = "/sys/class";   // where ev3dev's sysfs classes are
+    std::string config;                // port settings file; empty: none
+    std::string trace_path;            // CSV trace file; empty: none
+    bool list = false;                 // print the devices found and exit
+    std::uint64_t seed = 1;            // wandering and turn-direction randomness
+    std::optional<ExitMode> exit_home; // leaving home; empty: backoff-turn
+    LoopOptions loop;                  // rate, speedup and duration
+    std::vector<std::pair<std::string, std::string>> ports; // the port flags given, in port_keys() order
+};
+
+// Everything a run needs, found and checked before any motor moves.
+struct Setup {
+    Params params;                // the seed and the exit strategy on the defaults
+    std::unique_ptr<Chart> chart; // compiled, handed to the controller
+    Brick brick;                  // the devices found on the configured ports
+    TraceFile trace;              // open when --trace was given
+};
+
+// How the run ended.
+struct Outcome {
+    int rc = 0;        // the exit code (see the top of this file)
+    LoopStats stats;   // ticks, overruns, timings
+    std::string ended; // "duration reached" or "stopped by SIGINT"; empty after an error
+    std::string error; // what failed; empty if nothing did
+};
+
 int usage_error(const std::string& what) {
     std::cerr << "forager-ev3: error: " << what << "\n";
     return 2;
-}
-
-// CLI11's number checks let NaN through.
-CLI::Validator positive(double max, const char* unit) {
-    return CLI::Validator(
-        [max, unit](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            if (end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0 && v <= max) return "";
-            return std::string("must be a number of ") + unit + " in (0, " + std::to_string(static_cast<long>(max)) + "]";
-        },
-        "NUMBER");
 }
 
 const char* signal_name(int sig) {
@@ -72,40 +91,35 @@ void print_report(const LoopStats& s, const LoopOptions& o) {
     std::fflush(stdout);
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    CLI::App app{"forager-ev3: the stuff-collecting robot's controller on an EV3 brick (ev3dev)"};
-    std::string chart = "fixed";
-    std::string root = "/sys/class";
-    std::string config;
-    std::string trace_path;
-    bool list = false;
-    std::uint64_t seed = 1;
-    LoopOptions loop;
-    app.add_option("--chart", chart, "statechart to run")->check(CLI::IsMember(chart_names()))->capture_default_str();
-    std::string exit_home = exit_mode_name(ExitMode::BackoffTurn);
-    app.add_option("--exit-home", exit_home,
-                   "leaving home: backoff-turn (the paper's final strategy) or edge-follow (its first)")
-        ->check(CLI::IsMember({exit_mode_name(ExitMode::BackoffTurn), exit_mode_name(ExitMode::EdgeFollow)}))
+// The options; each port flag writes into port_flags[key].
+void add_options(CLI::App& app, Args& a, std::map<std::string, std::string>& port_flags) {
+    app.add_option("--chart", a.chart, "statechart to run")->check(CLI::IsMember(chart_names()))->capture_default_str();
+    options::add_exit_home_option(app, a.exit_home);
+    app.add_option("--duration", a.loop.duration_s, "stop after this many seconds (default: run until stopped)")
+        ->check(options::number_in({0.0, 1e9, true}, "seconds"));
+    app.add_option("--trace", a.trace_path, "write one CSV row per tick to FILE (the simulator's format)");
+    app.add_option("--rate", a.loop.rate_hz, "control ticks per second")
+        ->check(options::number_in({0.0, 1000.0, true}, "Hz"))
         ->capture_default_str();
-    app.add_option("--duration", loop.duration_s, "stop after this many seconds (default: run until stopped)")
-        ->check(positive(1e9, "seconds"));
-    app.add_option("--trace", trace_path, "write one CSV row per tick to FILE (the simulator's format)");
-    app.add_option("--rate", loop.rate_hz, "control ticks per second")->check(positive(1000, "Hz"))->capture_default_str();
-    app.add_option("--speedup", loop.speedup, "run the controller's clock this many times faster (tests only)")
-        ->check(positive(1000, "times"))
+    app.add_option("--speedup", a.loop.speedup, "run the controller's clock this many times faster (tests only)")
+        ->check(options::number_in({0.0, 1000.0, true}))
         ->capture_default_str();
-    app.add_option("--seed", seed, "wandering and turn-direction randomness")->capture_default_str();
-    app.add_option("--sysfs-root", root, "where ev3dev's sysfs classes are")->capture_default_str();
-    app.add_option("--config", config, "port settings, 'key = value' lines (keys as the port flags)");
-    app.add_flag("--list", list, "print the devices found and exit");
-    std::map<std::string, std::string> port_flags;
+    app.add_option("--seed", a.seed, "wandering and turn-direction randomness")->check(options::seed())->capture_default_str();
+    app.add_option("--sysfs-root", a.root, "where ev3dev's sysfs classes are")->capture_default_str();
+    app.add_option("--config", a.config, "port settings, 'key = value' lines (keys as the port flags)");
+    app.add_flag("--list", a.list, "print the devices found and exit");
     const PortConfig defaults;
     for (const std::string& key : port_keys())
         app.add_option("--" + key, port_flags[key], key.find("polarity") != std::string::npos ? "normal or inversed" : "port")
             ->default_str(get_port(defaults, key))
             ->group("Ports (docs/ev3.md)");
+}
+
+// Reads the command line into `a`; an exit code when there is nothing to run (help, a usage error).
+std::optional<int> parse_args(int argc, char** argv, Args& a) {
+    CLI::App app{"forager-ev3: the stuff-collecting robot's controller on an EV3 brick (ev3dev)"};
+    std::map<std::string, std::string> port_flags;
+    add_options(app, a, port_flags);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -113,80 +127,94 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return usage_error(std::string(e.what()) + " (see forager-ev3 --help)");
     }
-    if (list) {
-        print_devices(root);
-        return 0;
-    }
+    for (const std::string& key : port_keys())
+        if (app.get_option("--" + key)->count() > 0) a.ports.emplace_back(key, port_flags[key]);
+    return std::nullopt;
+}
 
+// Ports (the config file, then the flags), chart, devices, the emergency stop
+// and the trace file. Throws, naming what is wrong; no motor has moved yet.
+void set_up(const Args& a, Setup& s) {
     PortConfig ports;
-    Params params;
-    params.seed = seed;
-    params.exit_home = exit_home == exit_mode_name(ExitMode::EdgeFollow) ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
-    std::unique_ptr<Chart> compiled;
-    Brick brick;
-    try {
-        if (!config.empty()) read_port_config(ports, config);
-        for (const std::string& key : port_keys())
-            if (app.get_option("--" + key)->count() > 0) {
-                try {
-                    set_port(ports, key, port_flags[key]);
-                } catch (const std::invalid_argument& e) {
-                    throw std::invalid_argument(std::string("--") + e.what());
-                }
-            }
-        check_ports(ports);
-        compiled = make_chart(chart, params.exit_home);
-        brick = find_brick(root, ports);
-        arm_emergency_stop(motor_command_paths(brick));
-    } catch (const std::exception& e) {
-        return usage_error(e.what());
-    }
-    TraceFile trace;
-    if (!trace_path.empty()) {
+    if (!a.config.empty()) read_port_config(ports, a.config);
+    for (const auto& [key, value] : a.ports) {
         try {
-            open_trace(trace, trace_path);
-        } catch (const std::exception& e) {
-            return usage_error(e.what());
+            set_port(ports, key, value);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(std::string("--") + e.what());
         }
     }
-    install_safety();
+    check_ports(ports);
+    s.params.seed = a.seed;
+    s.params.exit_home = a.exit_home.value_or(ExitMode::BackoffTurn);
+    s.chart = make_chart(a.chart, s.params.exit_home);
+    s.brick = find_brick(a.root, ports);
+    arm_emergency_stop(motor_command_paths(s.brick));
+    if (!a.trace_path.empty()) open_trace(s.trace, a.trace_path);
+}
 
-    int rc = 0;
-    LoopStats stats;
-    std::string ended, error;
+// Starts the devices and runs the controller until the duration, a stop
+// signal or a failure; the motors are still to be stopped.
+Outcome run(Setup& s, const Args& a) {
+    Outcome out;
     try {
-        start_brick(brick);
-        Controller controller(std::move(compiled), params);
-        std::printf("forager-ev3: chart %s at %g Hz; wheels %s %s, gripper %s; Ctrl-C stops\n", chart.c_str(),
-                    loop.rate_hz, brick.left.dev.port.c_str(), brick.right.dev.port.c_str(),
-                    brick.gripper.dev.port.c_str());
+        start_brick(s.brick);
+        Controller controller(std::move(s.chart), s.params);
+        std::printf("forager-ev3: chart %s at %g Hz; wheels %s %s, gripper %s; Ctrl-C stops\n", a.chart.c_str(),
+                    a.loop.rate_hz, s.brick.left.dev.port.c_str(), s.brick.right.dev.port.c_str(),
+                    s.brick.gripper.dev.port.c_str());
         std::fflush(stdout);
-        const LoopEnd end = run_loop(brick, controller, trace.path.empty() ? nullptr : &trace, loop, stats);
-        ended = end == LoopEnd::duration ? "duration reached" : std::string("stopped by ") + signal_name(stop_signal());
+        const LoopEnd end = run_loop(s.brick, controller, s.trace.path.empty() ? nullptr : &s.trace, a.loop, out.stats);
+        out.ended = end == LoopEnd::duration ? "duration reached" : std::string("stopped by ") + signal_name(stop_signal());
     } catch (const SetupError& e) {
-        error = e.what();
-        rc = 2;
+        out.error = e.what();
+        out.rc = 2;
     } catch (const HardwareFault& e) {
-        error = std::string(e.what()) + "; motors stopped";
-        rc = 3;
+        out.error = std::string(e.what()) + "; motors stopped";
+        out.rc = 3;
     } catch (const std::exception& e) {
-        error = std::string(e.what()) + "; motors stopped";
-        rc = 1;
+        out.error = std::string(e.what()) + "; motors stopped";
+        out.rc = 1;
     }
-    // Motors first, whatever happened; then the words.
-    const std::vector<std::string> unstopped = stop_brick(brick);
-    if (!error.empty()) std::cerr << "forager-ev3: error: " << error << "\n";
+    return out;
+}
+
+// Motors first, whatever happened; then the words, the trace and the report. Returns the exit code.
+int finish(Setup& s, const Outcome& out, const LoopOptions& loop) {
+    int rc = out.rc;
+    const std::vector<std::string> unstopped = stop_brick(s.brick);
+    if (!out.error.empty()) std::cerr << "forager-ev3: error: " << out.error << "\n";
     for (const std::string& f : unstopped) std::cerr << "forager-ev3: could not stop " << f << "\n";
-    if (rc == 2) discard_trace(trace); // set-up failed: no run, no trace
-    if (!trace.path.empty()) {
+    if (rc == 2) discard_trace(s.trace); // set-up failed: no run, no trace
+    if (!s.trace.path.empty()) {
         try {
-            finish_trace(trace);
+            finish_trace(s.trace);
         } catch (const std::exception& e) {
             std::cerr << "forager-ev3: error: " << e.what() << "\n";
             if (rc == 0) rc = 1;
         }
     }
-    if (stats.ticks > 0 || rc == 0) print_report(stats, loop);
-    if (!ended.empty()) std::printf("forager-ev3: %s; motors stopped\n", ended.c_str());
+    if (out.stats.ticks > 0 || rc == 0) print_report(out.stats, loop);
+    if (!out.ended.empty()) std::printf("forager-ev3: %s; motors stopped\n", out.ended.c_str());
     return rc;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Args args;
+    if (const std::optional<int> rc = parse_args(argc, argv, args)) return *rc;
+    if (args.list) {
+        print_devices(args.root);
+        return 0;
+    }
+    Setup setup;
+    try {
+        set_up(args, setup);
+    } catch (const std::exception& e) {
+        return usage_error(e.what());
+    }
+    install_safety();
+    const Outcome outcome = run(setup, args);
+    return finish(setup, outcome, args.loop);
 }
