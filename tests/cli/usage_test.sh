@@ -8,8 +8,9 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 # usage ARGS...: must exit 2, print exactly one line on stderr, nothing on stdout.
+# A refusal is immediate: the timeout stops an accepted value that would run for hours.
 usage() {
-  "$forager" "$@" >"$tmp/out" 2>"$tmp/err"
+  timeout 20 "$forager" "$@" >"$tmp/out" 2>"$tmp/err"
   rc=$?
   [ "$rc" -eq 2 ] || fail "forager $* exited $rc, want 2"
   [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "forager $*: stderr is not one line: $(cat "$tmp/err")"
@@ -55,16 +56,58 @@ usage dot --chart fixed --highlight "$trace"
 grep -q "not 'fixed'" "$tmp/err" || fail "trace of another chart: $(cat "$tmp/err")"
 usage dot --chart paper --highlight "$tmp/missing.json"
 usage check --chart paper --trace-dir /proc/forbidden
-# sim: bad numbers are refused by name; an unwritable trace leaves nothing.
-usage sim --duration nan
-grep -q "duration" "$tmp/err" || fail "sim --duration nan: not named"
-usage sim --duration -5
-usage sim --seed -3
+# sim: an unwritable trace leaves nothing.
 usage sim --duration 5 --trace "$tmp/no/such/t.csv"
 "$forager" sim --chart paper --seed 2 --duration 5 --trace "$tmp/t.csv" --json "$tmp/s.json" >"$tmp/sim.txt" || fail "sim"
 grep -q "paper (Table 2)" "$tmp/sim.txt" || fail "sim report"
 [ "$(head -c 2 "$tmp/t.csv")" = "t," ] || fail "sim --trace"
 grep -q '"chart": "paper"' "$tmp/s.json" || fail "sim --json"
+# Every numeric option of every command: nan, inf and values out of range exit
+# 2 with one line naming the option and the value, and write no file. Each
+# command gets all the outputs it can write, into $outs, which must stay empty.
+outs=$tmp/outs
+mkdir -p "$outs"
+declare -A outputs=(
+  [sim]="--duration 1 --trace $outs/t.csv --json $outs/s.json --svg $outs/s.svg --html $outs/s.html"
+  [sweep]="--seeds 1-2 --duration 1 --out $outs/s.jsonl"
+  [check]="--chart paper --json $outs/c.json --promela $outs/c.pml --trace-dir $outs/traces"
+  [replay]="$tmp/t.csv --html $outs/r.html"
+)
+# refused CMD OPTION VALUE...: CMD with its outputs, OPTION left out of them, refuses each VALUE.
+refused() {
+  local cmd=$1 opt=$2 v i
+  shift 2
+  local words args=()
+  read -ra words <<<"${outputs[$cmd]}"
+  for ((i = 0; i < ${#words[@]}; i++)); do
+    if [ "${words[i]}" = "$opt" ]; then i=$((i + 1)); else args+=("${words[i]}"); fi
+  done
+  for v in "$@"; do
+    usage "$cmd" "${args[@]}" "$opt" "$v"
+    grep -qF -- "$opt: '$v' is not" "$tmp/err" || fail "forager $cmd $opt $v: message does not name both: $(cat "$tmp/err")"
+    [ -z "$(ls -A "$outs")" ] || fail "forager $cmd $opt $v wrote $(ls -A "$outs")"
+  done
+}
+for cmd in sim sweep; do
+  refused $cmd --duration nan inf 0 -5 1e8
+  refused $cmd --noise nan inf -1 1001
+  refused $cmd --drop nan inf -0.1 1.5
+  refused $cmd --touch-stuck nan-3 1-inf 9-3 1-2e7 5 -1-3
+  refused $cmd --imbalance nan inf -1.5 2
+  refused $cmd --battery nan inf 0 10001
+done
+refused sim --seed nan inf -1 1.5 18446744073709551616
+refused sweep --seeds nan-2 1-inf 5-1 -1-2 1 1-9223372036854775808
+refused sweep --jobs nan inf 0 1025
+refused sweep --shard nan/3 1/inf 0/3 4/3 1/1000000 2
+refused check --traces nan inf -1 10001
+refused replay --seed nan inf -1 18446744073709551616
+# sweep refuses --duration nan with sim's very message.
+usage sim --duration nan
+mv "$tmp/err" "$tmp/sim.err"
+usage sweep --seeds 1-2 --duration nan --out "$tmp/x.jsonl"
+cmp -s "$tmp/err" "$tmp/sim.err" || fail "sweep --duration nan: '$(cat "$tmp/err")', sim said '$(cat "$tmp/sim.err")'"
+[ ! -e "$tmp/x.jsonl" ] || fail "sweep --duration nan wrote its output"
 # sim --scenario: a malformed file is named with line and column, exit 2, nothing written.
 printf 'seed = 3\n[arena]\nwidht_cm = 100\n' >"$tmp/unknown.toml"
 usage sim --scenario "$tmp/unknown.toml" --trace "$tmp/u.csv" --json "$tmp/u.json"
@@ -81,12 +124,16 @@ usage sim --scenario "$tmp/none.toml"
 grep -q "^forager sweep: 2 missions" "$tmp/sw.err" || fail "resume ran: $(cat "$tmp/sw.err")"
 "$forager" sweep --seeds 1-6 --shard 2/3 --duration 60 --chart paper --out "$tmp/sh.jsonl" 2>/dev/null || fail "sweep --shard"
 [ "$(grep -o '"seed":[0-9]*' "$tmp/sh.jsonl" | tr -d '"seed:' | tr '\n' ' ')" = "2 5 " ] || fail "shard 2/3 of 1-6: $(cat "$tmp/sh.jsonl")"
-usage sweep --seeds 5-1 --out "$tmp/x.jsonl"
-usage sweep --seeds 1-3 --shard 4/3 --out "$tmp/x.jsonl"
-timeout --preserve-status -s INT 2 "$forager" sweep --seeds 1-500 --jobs 2 --out "$tmp/int.jsonl" 2>/dev/null; rc=$?
+timeout --preserve-status -s INT 2 "$forager" sweep --seeds 1-500 --jobs 2 --out "$tmp/int.jsonl" 2>"$tmp/int.err"; rc=$?
+# 130 alone would also come from a process that SIGINT simply killed: the
+# handler's resume note on stderr shows the sweep stopped itself.
 [ "$rc" -eq 130 ] || fail "interrupted sweep exited $rc, want 130"
+grep -q "^forager sweep: [0-9]* missions written to .* (interrupted: run the same command again to resume)$" "$tmp/int.err" ||
+  fail "interrupted sweep did not say how to resume: $(cat "$tmp/int.err")"
 n=$(wc -l <"$tmp/int.jsonl")
-python3 -c "import json,sys; [json.loads(l) for l in open(sys.argv[1])]" "$tmp/int.jsonl" || fail "interrupted sweep left a bad file"
+# Every line whole: the last one ended, and report reads each as a mission record (it names a bad line).
+[ -z "$(tail -c 1 "$tmp/int.jsonl")" ] || fail "interrupted sweep left its last line cut short"
+"$forager" report "$tmp/int.jsonl" >/dev/null 2>"$tmp/r.err" || fail "interrupted sweep left a bad file: $(cat "$tmp/r.err")"
 "$forager" sweep --seeds 1-$((n + 2)) --jobs 2 --out "$tmp/int.jsonl" 2>"$tmp/sw.err" || fail "resume after SIGINT"
 grep -q "^forager sweep: 2 missions" "$tmp/sw.err" || fail "resume after SIGINT ran: $(cat "$tmp/sw.err")"
 # report: both charts side by side; a bad line is named with file:line.
@@ -98,10 +145,7 @@ grep -q "paper, Table 2 | 1 | - | 9 of 9 | 225 s" "$tmp/r.md" || fail "report --
 printf '{"seed": 1}\n' >>"$tmp/sh.jsonl"
 usage report "$tmp/sh.jsonl"
 grep -q "sh.jsonl:3: no 'chart'" "$tmp/err" || fail "report bad line: $(cat "$tmp/err")"
-# faults: refused when malformed; a faulty sweep is its own group in the report.
-usage sim --drop nan
-usage sim --touch-stuck 9-3
-usage sweep --seeds 1-2 --imbalance 5 --out "$tmp/x.jsonl"
+# faults: a faulty sweep is its own group in the report.
 "$forager" sweep --seeds 1-2 --duration 30 --drop 0.5 --touch-stuck 1-20 --out "$tmp/s.jsonl" 2>/dev/null || fail "faulty sweep"
 "$forager" report "$tmp/s.jsonl" >"$tmp/r.txt" || fail "report with faults"
 grep -q '^fixed \[drop=0.5 touch-stuck=1-20\]: 2 missions' "$tmp/r.txt" || fail "faults not grouped: $(cat "$tmp/r.txt")"

@@ -4,6 +4,9 @@
 # files; the config file and the flags set the ports; --list lists.
 source "$(dirname "$0")/common.sh"
 fake_sysfs "$captured" "$sys" new
+# A refusal is immediate; a value wrongly accepted would drive the fake brick
+# until stopped, so every run here is cut off after 30 s (exit 124, not 2).
+qemu-arm() { timeout 30 "$(type -P qemu-arm)" "$@"; }
 
 untouched() {
   local m
@@ -24,10 +27,6 @@ usage() { # WANT ARGS...
 qemu-arm -cpu arm926 "$ev3" --help | grep -q -- "--sysfs-root" || fail "--help"
 usage "chart" --chart nope
 usage "exit-home" --exit-home teleport
-usage "--rate" --rate nan
-usage "--rate" --rate 0
-usage "--duration" --duration -1
-usage "--speedup" --speedup inf
 usage "frobnicate" --frobnicate
 usage "--left: 'in2' is not a motor port" --left in2
 usage "--right-polarity: 'backwards' is not a polarity" --right-polarity backwards
@@ -39,6 +38,17 @@ usage "$tmp/bad.conf:1: unknown key 'wheels'" --config "$tmp/bad.conf"
 usage "$tmp/none.conf: cannot read" --config "$tmp/none.conf"
 usage "cannot write trace '$tmp/no/dir/run.csv'" --trace "$tmp/no/dir/run.csv"
 [ ! -e "$tmp/no" ] || fail "a failed trace left something behind"
+
+# Every numeric option: nan, inf and values out of range exit 2 with one line
+# naming the option and the value, touch no motor and write no trace.
+for refusals in "--duration nan inf 0 -1 2e9" "--rate nan inf 0 -50 1001" "--speedup nan inf 0 1001" \
+  "--seed nan inf -1 1.5 18446744073709551616"; do
+  read -ra values <<<"$refusals"
+  for v in "${values[@]:1}"; do
+    usage "${values[0]}: '$v' is not" --trace "$tmp/refused.csv" "${values[0]}" "$v"
+    [ ! -e "$tmp/refused.csv" ] && [ ! -e "$tmp/refused.csv.tmp" ] || fail "forager-ev3 ${values[0]} $v wrote a trace"
+  done
+done
 
 # --list: what is plugged in, by port.
 ev3 --sysfs-root "$sys" --list
