@@ -171,6 +171,79 @@ void read_robot(TableReader& r, RobotSpec& s, Arena& a) {
     r.no_others();
 }
 
+// What [arena] says of the random layout, applied once every table is read.
+struct RandomLayout {
+    int obstacles = -1;         // random obstacles; -1: one unless [[obstacle]]s are listed
+    int objects = -1;           // random objects; -1: nine unless [[object]]s are listed
+    double obstacle_half = 1.0; // half the side of a random obstacle (dm)
+};
+
+void read_arena(TableReader& r, Arena& a, RandomLayout& random) {
+    r.number("width_cm", a.width, 20, 100000, kCm);
+    r.number("height_cm", a.height, 20, 100000, kCm);
+    r.number("line_width_cm", a.line_width, 0.1, 100, kCm);
+    r.number("corner_radius_cm", a.corner_radius, 0, 100000, kCm);
+    r.number("outside_light", a.outside_light, 0, 100);
+    r.integer("random_obstacles", random.obstacles, 0, 1000);
+    r.integer("random_objects", random.objects, 0, 1000);
+    double size = random.obstacle_half * 2 / kCm;
+    r.number("obstacle_size_cm", size, 1, 1000);
+    random.obstacle_half = size * kCm / 2;
+    r.number("object_diameter_cm", a.object_radius, 1, 100, kCm / 2);
+    r.number("object_mass_g", a.object_mass_kg, 1, 10000, 0.001);
+    r.no_others();
+    if (a.corner_radius > std::min(a.width, a.height) / 2) r.fail_here("arena: corner_radius_cm is more than half the area's side");
+}
+
+void read_hive(TableReader& r, Arena& a) {
+    r.number("x_cm", a.hive.center.x, -kBig, kBig, kCm);
+    r.number("y_cm", a.hive.center.y, -kBig, kBig, kCm);
+    double size = a.hive.half_w * 2 / kCm;
+    r.number("size_cm", size, 1, 1000);
+    a.hive.half_w = a.hive.half_h = size * kCm / 2;
+    r.number("height_cm", a.hive.height, 1, 1000, kCm);
+    r.number("home_radius_cm", a.home_radius, 1, 10000, kCm);
+    r.no_others();
+}
+
+// One [[obstacle]], which must stand inside the area.
+Box read_obstacle(TableReader& r, const Arena& a) {
+    Box b{{0, 0}, 1.0, 1.0, 1.0};
+    double w = 20, d = 20;
+    r.number("x_cm", b.center.x, -kBig, kBig, kCm);
+    r.number("y_cm", b.center.y, -kBig, kBig, kCm);
+    r.number("width_cm", w, 1, 10000);
+    r.number("depth_cm", d, 1, 10000);
+    r.number("height_cm", b.height, 1, 1000, kCm);
+    r.no_others();
+    b.half_w = w * kCm / 2;
+    b.half_h = d * kCm / 2;
+    if (!inside(a, b.center, 0)) r.fail_here("obstacle: its centre is outside the area");
+    return b;
+}
+
+// One [[object]], which must lie wholly inside the area.
+Vec read_object(TableReader& r, const Arena& a) {
+    Vec p;
+    r.number("x_cm", p.x, -kBig, kBig, kCm);
+    r.number("y_cm", p.y, -kBig, kBig, kCm);
+    r.no_others();
+    if (!inside(a, p, a.object_radius)) r.fail_here("object: it is outside the area");
+    return p;
+}
+
+// Listed obstacles or objects replace the random ones unless asked for too.
+void place_random(TableReader& top, Arena& a, std::uint64_t seed, RandomLayout random) {
+    if (random.obstacles < 0) random.obstacles = a.obstacles.empty() ? 1 : 0;
+    if (random.objects < 0) random.objects = a.objects.empty() ? 9 : 0;
+    try {
+        place_at_random(a, seed, random.obstacles, random.objects, random.obstacle_half);
+    } catch (const std::invalid_argument& e) {
+        top.fail_here(std::string("arena: ") + e.what());
+    }
+}
+
+// A whole scenario file: seed and duration, each table, then the random layout around what is listed.
 Scenario parse_table(const toml::table& root, const std::string& file, const std::uint64_t* seed_override) {
     Scenario sc;
     TableReader top(root, file, "");
@@ -181,35 +254,14 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
     top.number("duration_s", sc.duration_s, 0.001, 1e7);
 
     Arena& a = sc.arena;
-    int random_obstacles = -1, random_objects = -1;
-    double obstacle_half = 1.0;
+    RandomLayout random;
     if (const auto* t = top.table("arena")) {
         TableReader r(*t, file, "arena");
-        r.number("width_cm", a.width, 20, 100000, kCm);
-        r.number("height_cm", a.height, 20, 100000, kCm);
-        r.number("line_width_cm", a.line_width, 0.1, 100, kCm);
-        r.number("corner_radius_cm", a.corner_radius, 0, 100000, kCm);
-        r.number("outside_light", a.outside_light, 0, 100);
-        r.integer("random_obstacles", random_obstacles, 0, 1000);
-        r.integer("random_objects", random_objects, 0, 1000);
-        double size = obstacle_half * 2 / kCm;
-        r.number("obstacle_size_cm", size, 1, 1000);
-        obstacle_half = size * kCm / 2;
-        r.number("object_diameter_cm", a.object_radius, 1, 100, kCm / 2);
-        r.number("object_mass_g", a.object_mass_kg, 1, 10000, 0.001);
-        r.no_others();
-        if (a.corner_radius > std::min(a.width, a.height) / 2) r.fail_here("arena: corner_radius_cm is more than half the area's side");
+        read_arena(r, a, random);
     }
     if (const auto* t = top.table("hive")) {
         TableReader r(*t, file, "hive");
-        r.number("x_cm", a.hive.center.x, -kBig, kBig, kCm);
-        r.number("y_cm", a.hive.center.y, -kBig, kBig, kCm);
-        double size = a.hive.half_w * 2 / kCm;
-        r.number("size_cm", size, 1, 1000);
-        a.hive.half_w = a.hive.half_h = size * kCm / 2;
-        r.number("height_cm", a.hive.height, 1, 1000, kCm);
-        r.number("home_radius_cm", a.home_radius, 1, 10000, kCm);
-        r.no_others();
+        read_hive(r, a);
     }
     if (const auto* t = top.table("robot")) {
         TableReader r(*t, file, "robot");
@@ -220,43 +272,18 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
         TableReader r(*t, file, "controller");
         read_controller(r, sc.params);
     }
-    if (const auto* arr = top.array_of_tables("obstacle")) {
+    if (const auto* arr = top.array_of_tables("obstacle"))
         for (const auto& n : *arr) {
             TableReader r(*n.as_table(), file, "obstacle");
-            Box b{{0, 0}, 1.0, 1.0, 1.0};
-            double w = 20, d = 20;
-            r.number("x_cm", b.center.x, -kBig, kBig, kCm);
-            r.number("y_cm", b.center.y, -kBig, kBig, kCm);
-            r.number("width_cm", w, 1, 10000);
-            r.number("depth_cm", d, 1, 10000);
-            r.number("height_cm", b.height, 1, 1000, kCm);
-            r.no_others();
-            b.half_w = w * kCm / 2;
-            b.half_h = d * kCm / 2;
-            if (!inside(a, b.center, 0)) r.fail_here("obstacle: its centre is outside the area");
-            a.obstacles.push_back(b);
+            a.obstacles.push_back(read_obstacle(r, a));
         }
-    }
-    if (const auto* arr = top.array_of_tables("object")) {
+    if (const auto* arr = top.array_of_tables("object"))
         for (const auto& n : *arr) {
             TableReader r(*n.as_table(), file, "object");
-            Vec p;
-            r.number("x_cm", p.x, -kBig, kBig, kCm);
-            r.number("y_cm", p.y, -kBig, kBig, kCm);
-            r.no_others();
-            if (!inside(a, p, a.object_radius)) r.fail_here("object: it is outside the area");
-            a.objects.push_back(p);
+            a.objects.push_back(read_object(r, a));
         }
-    }
     top.no_others();
-    // Listed obstacles or objects replace the random ones unless asked for too.
-    if (random_obstacles < 0) random_obstacles = a.obstacles.empty() ? 1 : 0;
-    if (random_objects < 0) random_objects = a.objects.empty() ? 9 : 0;
-    try {
-        place_at_random(a, seed, random_obstacles, random_objects, obstacle_half);
-    } catch (const std::invalid_argument& e) {
-        top.fail_here(std::string("arena: ") + e.what());
-    }
+    place_random(top, a, seed, random);
     return sc;
 }
 } // namespace
