@@ -55,30 +55,70 @@ std::string strategy_label(const std::optional<WanderMode>& wander, const std::o
     return s;
 }
 
+namespace {
+// The seeds of this shard not yet in the file, in order.
+std::vector<std::uint64_t> seeds_to_run(const SweepOptions& opt, const std::set<std::uint64_t>& done) {
+    std::vector<std::uint64_t> todo;
+    for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
+         s += static_cast<std::uint64_t>(opt.shard_count))
+        if (!done.count(s)) todo.push_back(s);
+    return todo;
+}
+
+// One seed's mission, as its JSON line: the report plus what tells sweeps apart.
+std::string mission_line(const SweepOptions& opt, std::uint64_t seed, const std::string& faults, const std::string& strategy) {
+    Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
+    if (opt.wander) sc.params.wander = *opt.wander;
+    if (opt.exit_home) sc.params.exit_home = *opt.exit_home;
+    MissionOptions mo;
+    mo.chart = opt.chart;
+    mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
+    mo.faults = opt.faults;
+    nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
+    j["scenario"] = opt.scenario;
+    j["duration_s"] = mo.duration_s;
+    j["faults"] = faults;
+    j["strategy"] = strategy;
+    return j.dump() + "\n";
+}
+
+// Lines finished in any order go out in seed order: the file is the same
+// whatever the thread timing. Callers hold the sweep's mutex.
+struct InOrder {
+    std::ofstream& out;
+    std::map<std::size_t, std::string> finished{}; // index in todo -> its line, until written in order
+    std::size_t written = 0;                       // lines written so far, = the next index to write
+
+    void add(std::size_t i, std::string line) {
+        finished[i] = std::move(line);
+        while (!finished.empty() && finished.begin()->first == written) {
+            out << finished.begin()->second << std::flush;
+            finished.erase(finished.begin());
+            ++written;
+        }
+    }
+};
+} // namespace
+
 std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
                       const std::function<void(const SweepProgress&)>& progress) {
     if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
         throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
     const std::string faults = faults_label(opt.faults);
     const std::string strategy = strategy_label(opt.wander, opt.exit_home);
-    const auto done = seeds_done(opt.out, opt.chart, opt.scenario, faults, strategy);
-    std::vector<std::uint64_t> todo;
-    for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
-         s += static_cast<std::uint64_t>(opt.shard_count))
-        if (!done.count(s)) todo.push_back(s);
+    const std::vector<std::uint64_t> todo = seeds_to_run(opt, seeds_done(opt.out, opt.chart, opt.scenario, faults, strategy));
     // Loading the scenario once, up front, reports a bad file before any work.
     if (!opt.scenario.empty()) load_scenario(opt.scenario);
 
     std::ofstream out(opt.out, std::ios::binary | std::ios::app);
     if (!out) throw std::runtime_error("cannot write '" + opt.out + "'");
 
+    // Workers take the next seed until none is left, stop is set or one fails.
     const auto t0 = std::chrono::steady_clock::now();
     std::mutex mu;
-    std::map<std::size_t, std::string> finished; // index in todo -> its line, until written in order
-    std::size_t next_write = 0, written = 0;
+    InOrder lines{out};
     std::atomic<std::size_t> next_take{0};
     std::exception_ptr failure;
-
     auto worker = [&]() {
         for (;;) {
             if (stop.load()) return;
@@ -86,36 +126,16 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
             if (i >= todo.size()) return;
             std::string line;
             try {
-                const std::uint64_t seed = todo[i];
-                Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
-                if (opt.wander) sc.params.wander = *opt.wander;
-                if (opt.exit_home) sc.params.exit_home = *opt.exit_home;
-                MissionOptions mo;
-                mo.chart = opt.chart;
-                mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
-                mo.faults = opt.faults;
-                nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
-                j["scenario"] = opt.scenario;
-                j["duration_s"] = mo.duration_s;
-                j["faults"] = faults;
-                j["strategy"] = strategy;
-                line = j.dump() + "\n";
+                line = mission_line(opt, todo[i], faults, strategy);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mu);
                 if (!failure) failure = std::current_exception();
                 return;
             }
             std::lock_guard<std::mutex> lock(mu);
-            finished[i] = std::move(line);
-            // Lines go out in seed order: the file is the same whatever the thread timing.
-            while (!finished.empty() && finished.begin()->first == next_write) {
-                out << finished.begin()->second << std::flush;
-                finished.erase(finished.begin());
-                ++next_write;
-                ++written;
-            }
+            lines.add(i, std::move(line));
             if (progress)
-                progress({written, todo.size(),
+                progress({lines.written, todo.size(),
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
         }
     };
@@ -124,7 +144,7 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
     for (auto& th : threads) th.join();
     if (!out) throw std::runtime_error("cannot write '" + opt.out + "'");
     if (failure) std::rethrow_exception(failure);
-    return written;
+    return lines.written;
 }
 
 } // namespace forager::sim
