@@ -160,74 +160,113 @@ double quantile(std::vector<double> v, double q) {
     std::sort(v.begin(), v.end());
     return quantile_sorted(v, q);
 }
-} // namespace
 
-std::string format_sweeps_svg(const std::vector<SweepGroup>& groups) {
-    // Left: per-object time, one box per group and the paper's; right: failure bars.
-    std::vector<std::pair<std::string, std::vector<double>>> boxes;
-    for (const auto& g : groups) boxes.push_back({name_of(g), g.collection_s});
-    boxes.push_back({"paper, Table 2", std::vector<double>(std::begin(kPaperTable2), std::end(kPaperTable2))});
-    double top = 60;
-    for (const auto& [name, v] : boxes) top = std::max(top, quantile(v, 0.9));
-    top = std::ceil(top / 100) * 100;
-    const double row = 46, left = 220, plot_w = 360, bars_x = left + plot_w + 60, bars_w = 200;
-    const double height = 60 + row * static_cast<double>(boxes.size()) + 40;
-    const auto x_of = [&](double s) { return left + plot_w * std::min(s, top) / top; };
-    std::ostringstream o;
+// The failure kinds the picture draws, each with its colour.
+const char* const kKinds[] = {"escaped", "stuck", "re-collected", "battery-stop"};
+const char* const kKindColours[] = {"#d62728", "#9467bd", "#ff7f0e", "#8c564b"};
+
+// One box: a group's per-object times, or the paper's.
+using TimeBox = std::pair<std::string, std::vector<double>>;
+
+// Where the picture puts things: the time axis on the left, the failure bars on its right.
+struct SweepLayout {
+    double top = 60;                                  // the time axis ends here (s)
+    double row = 46;                                  // one box's row, in pixels
+    double left = 220, plot_w = 360;                  // the time axis
+    double bars_x = left + plot_w + 60, bars_w = 200; // the failure bars
+    double height = 0;                                // the whole picture
+    double x_of(double s) const { return left + plot_w * std::min(s, top) / top; }
+};
+
+// The axis reaches the slowest box's p90, rounded up to 100 s; a row per box.
+SweepLayout layout_of(const std::vector<TimeBox>& boxes) {
+    SweepLayout l;
+    for (const auto& [name, v] : boxes) l.top = std::max(l.top, quantile(v, 0.9));
+    l.top = std::ceil(l.top / 100) * 100;
+    l.height = 60 + l.row * static_cast<double>(boxes.size()) + 40;
+    return l;
+}
+
+// The <svg> element, both titles and the time axis's five grid lines.
+void svg_head(std::ostringstream& o, const SweepLayout& l) {
     char b[512];
     std::snprintf(b, sizeof b,
                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\">\n"
                   "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
                   "<text x=\"%.0f\" y=\"20\">time per object (s): box p25-p75, line median, whiskers p10-p90, dot mean</text>\n"
                   "<text x=\"%.0f\" y=\"20\">missions with each failure</text>\n",
-                  bars_x + bars_w + 40, height, left, bars_x);
+                  l.bars_x + l.bars_w + 40, l.height, l.left, l.bars_x);
     o << b;
     for (int k = 0; k <= 4; ++k) {
-        const double s = top * k / 4, x = x_of(s);
+        const double s = l.top * k / 4, x = l.x_of(s);
         std::snprintf(b, sizeof b,
                       "<line x1=\"%.1f\" y1=\"36\" x2=\"%.1f\" y2=\"%.0f\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%.0f</text>\n",
-                      x, x, height - 30, x, height - 14, s);
+                      x, x, l.height - 30, x, l.height - 14, s);
         o << b;
     }
-    const char* kinds[] = {"escaped", "stuck", "re-collected", "battery-stop"};
-    const char* kind_colours[] = {"#d62728", "#9467bd", "#ff7f0e", "#8c564b"};
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-        const auto& [name, v] = boxes[i];
-        const double y = 50 + row * static_cast<double>(i);
-        std::snprintf(b, sizeof b, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%s (n=%zu)</text>\n", left - 8, y + 14,
-                      name.c_str(), v.size());
+}
+
+// A row's label, then its box and whiskers (none for an empty sample).
+void svg_time_box(std::ostringstream& o, const SweepLayout& l, const TimeBox& box, double y, const char* colour) {
+    const auto& [name, v] = box;
+    char b[512];
+    std::snprintf(b, sizeof b, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%s (n=%zu)</text>\n", l.left - 8, y + 14,
+                  name.c_str(), v.size());
+    o << b;
+    if (v.empty()) return;
+    const double p10 = quantile(v, 0.1), p25 = quantile(v, 0.25), p50 = quantile(v, 0.5), p75 = quantile(v, 0.75),
+                 p90 = quantile(v, 0.9), mean = stats_of(v).mean;
+    std::snprintf(b, sizeof b,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>"
+                  "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"20\" fill=\"%s\" fill-opacity=\"0.35\" stroke=\"%s\"/>"
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-width=\"2\"/>"
+                  "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"black\"/>\n",
+                  l.x_of(p10), y + 10, l.x_of(p90), y + 10, colour, l.x_of(p25), y, std::max(1.0, l.x_of(p75) - l.x_of(p25)),
+                  colour, colour, l.x_of(p50), y, l.x_of(p50), y + 20, l.x_of(mean), y + 10);
+    o << b;
+}
+
+// A group's share of missions with each failure kind, one thin bar each.
+void svg_failure_bars(std::ostringstream& o, const SweepLayout& l, const SweepGroup& g, double y) {
+    char b[512];
+    for (int k = 0; k < 4; ++k) {
+        const auto it = g.missions_with.find(kKinds[k]);
+        const double share = it == g.missions_with.end() ? 0 : static_cast<double>(it->second) / std::max(1, g.missions);
+        std::snprintf(b, sizeof b,
+                      "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"9\" fill=\"%s\"><title>%s %.0f%%</title></rect>\n",
+                      l.bars_x, y + static_cast<double>(k) * 10 - 2, l.bars_w * share, kKindColours[k], kKinds[k], 100 * share);
         o << b;
-        if (!v.empty()) {
-            const double p10 = quantile(v, 0.1), p25 = quantile(v, 0.25), p50 = quantile(v, 0.5), p75 = quantile(v, 0.75),
-                         p90 = quantile(v, 0.9), mean = stats_of(v).mean;
-            const char* colour = i + 1 == boxes.size() ? "#999999" : "#1f77b4";
-            std::snprintf(b, sizeof b,
-                          "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>"
-                          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"20\" fill=\"%s\" fill-opacity=\"0.35\" stroke=\"%s\"/>"
-                          "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-width=\"2\"/>"
-                          "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"black\"/>\n",
-                          x_of(p10), y + 10, x_of(p90), y + 10, colour, x_of(p25), y, std::max(1.0, x_of(p75) - x_of(p25)), colour,
-                          colour, x_of(p50), y, x_of(p50), y + 20, x_of(mean), y + 10);
-            o << b;
-        }
-        if (i + 1 == boxes.size()) continue; // the paper reports no failures
-        const auto& g = groups[i];
-        for (int k = 0; k < 4; ++k) {
-            const auto it = g.missions_with.find(kinds[k]);
-            const double share = it == g.missions_with.end() ? 0 : static_cast<double>(it->second) / std::max(1, g.missions);
-            std::snprintf(b, sizeof b,
-                          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"9\" fill=\"%s\"><title>%s %.0f%%</title></rect>\n",
-                          bars_x, y + static_cast<double>(k) * 10 - 2, bars_w * share, kind_colours[k], kinds[k], 100 * share);
-            o << b;
-        }
     }
-    double lx = bars_x;
+}
+
+// The failure kinds' colours, along the bottom under the bars.
+void svg_legend(std::ostringstream& o, const SweepLayout& l) {
+    char b[512];
+    double lx = l.bars_x;
     for (int k = 0; k < 4; ++k) {
         std::snprintf(b, sizeof b, "<rect x=\"%.0f\" y=\"%.0f\" width=\"10\" height=\"10\" fill=\"%s\"/><text x=\"%.0f\" y=\"%.0f\">%s</text>\n",
-                      lx, height - 24, kind_colours[k], lx + 13, height - 15, kinds[k]);
+                      lx, l.height - 24, kKindColours[k], lx + 13, l.height - 15, kKinds[k]);
         o << b;
-        lx += 20 + 7.0 * static_cast<double>(std::string(kinds[k]).size());
+        lx += 20 + 7.0 * static_cast<double>(std::string(kKinds[k]).size());
     }
+}
+} // namespace
+
+std::string format_sweeps_svg(const std::vector<SweepGroup>& groups) {
+    // Left: per-object time, one box per group and the paper's; right: failure bars.
+    std::vector<TimeBox> boxes;
+    for (const auto& g : groups) boxes.push_back({name_of(g), g.collection_s});
+    boxes.push_back({"paper, Table 2", std::vector<double>(std::begin(kPaperTable2), std::end(kPaperTable2))});
+    const SweepLayout l = layout_of(boxes);
+    std::ostringstream o;
+    svg_head(o, l);
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const double y = 50 + l.row * static_cast<double>(i);
+        const bool paper = i + 1 == boxes.size();
+        svg_time_box(o, l, boxes[i], y, paper ? "#999999" : "#1f77b4");
+        if (!paper) svg_failure_bars(o, l, groups[i], y); // the paper reports no failures
+    }
+    svg_legend(o, l);
     o << "</svg>\n";
     return o.str();
 }
