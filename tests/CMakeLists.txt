@@ -33,6 +33,8 @@ gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 
 # The command line as a user meets it: exit codes and one-line errors.
 add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:forager>)
+# Every output file over an old one, with no write able to succeed (ulimit -f 0).
+add_test(NAME cli.atomic_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/atomic_write_test.sh $<TARGET_FILE:forager>)
 
 # forager-ev3: its hardware layer on the host, the ARM program under qemu.
 add_subdirectory(ev3)
