@@ -1,10 +1,20 @@
 # The host build also builds the brick's programs, as a cross sub-build of
 # this same source tree in <build>/ev3 (cmake/toolchain-armel.cmake), so that
-# the tests in tests/ev3 run the real ARM forager-ev3 under qemu-arm. No
-# download: the sub-build uses the same Debian packages. Without the cross
-# compiler it is left out and those tests say why they are skipped.
+# the tests in tests/ev3 run the real ARM forager-ev3 under qemu. No
+# download: the sub-build uses the same Debian packages.
+# Without the cross compiler or qemu-arm, configuring fails: a skipped ev3 test
+# would let CI and `./setup.sh test` pass with the brick's program untested.
+# -DFORAGER_REQUIRE_EV3=OFF builds without them on purpose; the ev3 tests then
+# report SKIP with the reason.
+option(FORAGER_REQUIRE_EV3 "fail configuring without arm-linux-gnueabi-g++ and qemu-arm (forager-ev3 and its tests)" ON)
 find_program(FORAGER_ARMEL_CXX arm-linux-gnueabi-g++)
 find_program(FORAGER_QEMU_ARM qemu-arm)
+if(FORAGER_REQUIRE_EV3 AND NOT (FORAGER_ARMEL_CXX AND FORAGER_QEMU_ARM))
+  message(FATAL_ERROR "forager-ev3 and its tests need arm-linux-gnueabi-g++ (Debian package "
+    "crossbuild-essential-armel) and qemu-arm (qemu-user): found '${FORAGER_ARMEL_CXX}' and "
+    "'${FORAGER_QEMU_ARM}'. ./setup.sh installs both; -DFORAGER_REQUIRE_EV3=OFF builds without the "
+    "brick's program and skips its tests.")
+endif()
 set(FORAGER_EV3_DIR ${PROJECT_BINARY_DIR}/ev3)
 if(FORAGER_ARMEL_CXX)
   include(ExternalProject)
@@ -20,6 +30,7 @@ if(FORAGER_ARMEL_CXX)
     # The sub-build has its own dependency tracking: always ask it.
     BUILD_ALWAYS ON
     BUILD_BYPRODUCTS ${FORAGER_EV3_DIR}/forager-ev3 ${FORAGER_EV3_DIR}/forager-ev3-bench)
-else()
-  message(STATUS "arm-linux-gnueabi-g++ not found: forager-ev3 (the brick's program) is not built, its tests are skipped")
+endif()
+if(NOT (FORAGER_ARMEL_CXX AND FORAGER_QEMU_ARM))
+  message(STATUS "FORAGER_REQUIRE_EV3=OFF without arm-linux-gnueabi-g++ or qemu-arm: the ev3 tests of forager-ev3 (the brick's program) are skipped")
 endif()

@@ -11,12 +11,18 @@ gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ev
 # see captured/CAPTURE.md), kept in the tree so a clean clone tests on its own.
 set(FORAGER_EV3_CAPTURED ${CMAKE_CURRENT_SOURCE_DIR}/captured
     CACHE PATH "ev3dev sysfs nodes captured from real bricks")
-# Exit 77: the cross compiler is absent, so there is no ARM program to test.
 # Sim in the loop: the simulator serving the fake tree to the ARM program.
 add_executable(forager_sim_in_loop sim_in_loop.cpp)
 target_link_libraries(forager_sim_in_loop PRIVATE forager_sim forager_warnings)
+# Exit 77 (common.sh): no cross compiler or no qemu-arm, so no ARM program to
+# test. A skip only where the build was configured without them on purpose
+# (FORAGER_REQUIRE_EV3=OFF, cmake/ev3-cross.cmake); anywhere else exit 77 fails.
+set(ev3_skip "")
+if(NOT (FORAGER_ARMEL_CXX AND FORAGER_QEMU_ARM))
+  set(ev3_skip SKIP_RETURN_CODE 77)
+endif()
 foreach(test run signals unplug missing usage package perf sim_in_loop)
   add_test(NAME ev3.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh ${FORAGER_EV3_DIR} ${FORAGER_EV3_CAPTURED} ${PROJECT_BINARY_DIR})
-  set_tests_properties(ev3.${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS ev3)
+  set_tests_properties(ev3.${test} PROPERTIES ${ev3_skip} TIMEOUT 120 LABELS ev3)
 endforeach()

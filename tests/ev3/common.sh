@@ -15,11 +15,16 @@ fail() {
   exit 1
 }
 
+# Exit 77: CTest counts it as a skip only in a build configured with
+# FORAGER_REQUIRE_EV3=OFF without these tools (tests/ev3/CMakeLists.txt).
 if ! command -v arm-linux-gnueabi-g++ >/dev/null; then
   echo "SKIP: arm-linux-gnueabi-g++ is not installed (Debian package crossbuild-essential-armel), so forager-ev3 is not built"
   exit 77
 fi
-command -v qemu-arm >/dev/null || fail "qemu-arm is not installed (Debian package qemu-user): ./setup.sh installs it"
+if ! command -v qemu-arm >/dev/null; then
+  echo "SKIP: qemu-arm is not installed (Debian package qemu-user), so forager-ev3 cannot run here"
+  exit 77
+fi
 ev3=$ev3_dir/forager-ev3
 [ -x "$ev3" ] || fail "$ev3 was not built"
 [ -d "$captured/large_motor" ] || fail "captured ev3dev nodes not found in $captured"
