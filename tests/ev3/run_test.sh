@@ -3,8 +3,9 @@
 # from captured ev3dev nodes. It finds the devices by driver and port (new
 # style addresses, N unrelated to the port), sets the sensor modes, brakes,
 # drives the wheels forward while wandering, backs off when the bumper is
-# pressed, and on a low battery heads home (straight run, edge following) and
-# stops at the hive. The trace is in the simulator's format with no pose.
+# pressed, and on a low battery heads home (straight run, the turn onto the
+# line, edge following) and stops at the hive. The trace is in the simulator's
+# format with no pose; its state column shows each of those states in order.
 source "$(dirname "$0")/common.sh"
 fake_sysfs "$captured" "$sys" new
 
@@ -36,7 +37,9 @@ duties() {
   [ -n "$l" ] && [ -n "$r" ]
 }
 straight() { duties && [ "$l" -gt 0 ] && [ "$l" -eq "$r" ]; }
-edge_following() { duties && [ "$l" -lt "$r" ]; } # on black, the P-follower steers off it
+# On black (8) the P-follower steers off the line: 30 + 0.7 (8 - 40) = 8 on
+# the left wheel, 52 on the right. Align's turn in place (-30, 30) is not it.
+edge_following() { duties && [ "$l" -eq 8 ] && [ "$r" -eq 52 ]; }
 put "$(battery "$sys")/voltage_now" 6500000
 wait_for 10 "the straight run home (both wheels equal, forward)" straight
 put "$(floor_sensor "$sys")/value0" 8
@@ -44,7 +47,7 @@ wait_for 10 "edge following on the black line" edge_following
 put "$(sonar_sensor "$sys")/value0" 300
 stopped_wheels() { wheels -eq -eq; }
 wait_for 10 "wheels at 0 at the hive" stopped_wheels
-sleep 0.5
+sleep 1
 stopped_wheels || fail "wheels moved again after stopping at the hive"
 kill -TERM "$pid"
 ev3_wait
@@ -66,13 +69,16 @@ awk -F, 'NR > 1 && $8 == 1 && $11 ~ /AvoidEdges\/Backoff|AvoidObstacle\/Backoff/
   fail "no backing-off tick with the touch pressed"
 # From the first low reading on: no more searching, the way home in order.
 order=$(awk -F, 'NR > 1 && $9 < 7000 { print $11 }' "$trace" | uniq | tr '\n' ' ')
-case "$order" in
-  # fixed turns left where the straight run meets the line (Align) before
-  # following it; the hive may be seen during the turn
-  "BatteryLow/Return/Straight BatteryLow/Return/Align BatteryLow/Return/EdgeFollow BatteryLow/Stopped " | \
-  "BatteryLow/Return/Straight BatteryLow/Return/Align BatteryLow/Stopped ") ;;
-  *) fail "after the battery went low the states were: $order" ;;
-esac
+# fixed turns left where the straight run meets the line (Align), then
+# follows it; the hive is put in view only once the wheels show the following.
+want="BatteryLow/Return/Straight BatteryLow/Return/Align BatteryLow/Return/EdgeFollow BatteryLow/Stopped "
+[ "$order" = "$want" ] || fail "after the battery went low the states were: $order; want $want"
+awk -F, 'NR > 1 && $11 == "BatteryLow/Return/EdgeFollow" && $5 == 8 && $12 == 8 && $13 == 52 { f = 1 } END { exit !f }' "$trace" ||
+  fail "no edge-following tick on the line (floor 8, wheels 8 and 52)"
 awk -F, 'NR > 1 && $11 == "BatteryLow/Stopped" && ($12 != 0 || $13 != 0 || $14 != 0) { exit 1 }' "$trace" ||
   fail "a motor runs in BatteryLow/Stopped"
+# Stopped to the end (the order above), and for a while: the 1 s of wall time
+# waited above is 5 s of controller time at 5x, whatever number of ticks it took.
+awk -F, 'NR > 1 && $11 == "BatteryLow/Stopped" { if (first == "") first = $1; last = $1 } END { exit !(first != "" && last - first >= 2) }' "$trace" ||
+  fail "the trace shows less than 2 s in BatteryLow/Stopped"
 echo "ok: $(($(wc -l <"$trace") - 1)) ticks traced"; cat "$tmp/out"
