@@ -3,8 +3,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/sweep.hpp"
@@ -87,16 +89,42 @@ TEST(Sweep, SameSeedsSameLinesWhateverTheJobs) {
     std::remove(b.c_str());
 }
 
-TEST(Sweep, AStoppedSweepWritesNothingHalfDone) {
+TEST(Sweep, StoppedMidSweepItKeepsWholeLinesAndResumes) {
     const std::string out = temp_path("stop.jsonl");
     std::remove(out.c_str());
     SweepOptions o;
     o.first_seed = 1;
     o.last_seed = 50;
+    o.duration_s = 5;
+    o.jobs = 1; // one mission at a time: the stop lands between two, always the same two
     o.out = out;
-    const std::atomic<bool> stop{true};
+    // Stopped (as SIGINT does) from the progress report of the second mission.
+    std::atomic<bool> stop{false};
+    std::size_t reports = 0;
+    const auto stop_after_two = [&](const SweepProgress& p) {
+        ++reports;
+        EXPECT_EQ(p.total, 50u);
+        if (p.done == 2) stop.store(true);
+    };
+    EXPECT_EQ(run_sweep(o, stop, stop_after_two), 2u);
+    EXPECT_EQ(reports, 2u) << "a mission started after the stop";
+    // Two whole mission lines, seeds 1 and 2, and nothing half-written.
+    const std::string text = slurp(out);
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n');
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+    EXPECT_EQ(seeds_done(out, "fixed", ""), (std::set<std::uint64_t>{1, 2}));
+    EXPECT_EQ(slurp(out), text) << "seeds_done found a line to cut";
+    // Run again: it goes on from seed 3.
+    o.last_seed = 4;
+    stop.store(false);
+    EXPECT_EQ(run_sweep(o, stop, nullptr), 2u);
+    EXPECT_EQ(seeds_done(out, "fixed", ""), (std::set<std::uint64_t>{1, 2, 3, 4}));
+    // Stopped before it starts: nothing run, nothing written.
+    stop.store(true);
+    o.last_seed = 50;
     EXPECT_EQ(run_sweep(o, stop, nullptr), 0u);
-    EXPECT_EQ(slurp(out), "");
+    EXPECT_EQ(seeds_done(out, "fixed", "").size(), 4u);
     std::remove(out.c_str());
 }
 
