@@ -382,13 +382,20 @@ TEST(PaperChart, TouchAtHomeWhileWanderingIsAvoidedAsAnObstacle) {
 TEST(PaperChart, N5LeavesTheRobotInGraspWhenTheObjectSlipsAfterWork) {
     // Literal N5 ("work time is not over") is false when work is over and the
     // object is not seen, so Grasp has no way out.
+    // The grasp starts 0.5 s before work is over and its 1 s gripper time ends
+    // 0.5 s after: work_over is settled well before grip_done, not decided by
+    // rounding on one tick.
     Drive d("paper");
-    d.run(299.0, field());
+    d.run(299.5, field());
     ASSERT_TRUE(d.until("Grasp", field().object()));
+    ASSERT_NEAR(d.t, 299.5, 0.05);
+    d.run(0.7, field());
+    EXPECT_TRUE(d.c.predicates()[Pred::work_over]);
+    EXPECT_FALSE(d.c.predicates()[Pred::grip_done]) << "the gripper closed before work was over";
     d.run(60.0, field());
     EXPECT_EQ(d.c.state_path(), "Grasp");
     Drive f("fixed");
-    f.run(299.0, field());
+    f.run(299.5, field());
     ASSERT_TRUE(f.until("Grasp", field().object()));
     f.run(2.0, field());
     EXPECT_NE(f.c.state_path(), "Grasp");

@@ -2,7 +2,10 @@
 // sensor, the gripper, and determinism of a whole mission.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -135,8 +138,9 @@ TEST(SimMission, SameSeedSameTraceByteForByte) {
         s << std::ifstream(p).rdbuf();
         return s.str();
     };
-    const std::string a = ::testing::TempDir() + "mission_a.csv", b = ::testing::TempDir() + "mission_b.csv",
-                      c = ::testing::TempDir() + "mission_c.csv";
+    // Names of this process's own: another build's test may run at the same time.
+    const std::string stem = ::testing::TempDir() + "forager-mission-" + std::to_string(::getpid());
+    const std::string a = stem + "-a.csv", b = stem + "-b.csv", c = stem + "-c.csv";
     Params p;
     o.trace_csv = a;
     run_mission(default_arena(7), p, RobotSpec{}, o);
@@ -149,6 +153,7 @@ TEST(SimMission, SameSeedSameTraceByteForByte) {
     EXPECT_GT(ta.size(), 1000u);
     EXPECT_EQ(ta, read(b));
     EXPECT_NE(ta, read(c));
+    for (const std::string& f : {a, b, c}) std::remove(f.c_str());
 }
 
 TEST(SimArena, DefaultPlacesNineObjectsAndAnObstacleInsideApart) {

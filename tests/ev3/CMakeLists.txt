@@ -5,7 +5,11 @@
 add_executable(forager_ev3_tests hardware_test.cpp)
 target_link_libraries(forager_ev3_tests PRIVATE forager_ev3 GTest::gtest_main forager_warnings)
 target_compile_definitions(forager_ev3_tests PRIVATE FORAGER_EV3_CONF="${PROJECT_SOURCE_DIR}/src/ev3/forager-ev3.conf")
-gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ev3)
+# The loop-rate test counts ticks against the wall clock: alone, not beside
+# another CTest job (RUN_SERIAL); the rest may run in parallel.
+set(ev3_wall_clock Ev3Tree.LoopTicksAtItsRateAndTracesEveryTick)
+gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -${ev3_wall_clock} PROPERTIES LABELS ev3)
+gtest_discover_tests(forager_ev3_tests DISCOVERY_TIMEOUT 60 TEST_FILTER ${ev3_wall_clock} PROPERTIES LABELS ev3 RUN_SERIAL TRUE)
 
 # A copy of ../shared/ev3dev-fake-sys/devices (real nodes captured from bricks,
 # see captured/CAPTURE.md), kept in the tree so a clean clone tests on its own.
@@ -26,3 +30,7 @@ foreach(test run signals unplug missing usage package perf sim_in_loop)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh ${FORAGER_EV3_DIR} ${FORAGER_EV3_CAPTURED} ${PROJECT_BINARY_DIR})
   set_tests_properties(ev3.${test} PROPERTIES ${ev3_skip} TIMEOUT 120 LABELS ev3)
 endforeach()
+# Wall-clock timing: ev3.run waits out 0.5 s with the robot stopped and reads
+# the time it spanned; in sim_in_loop the simulator keeps pace with forager-ev3
+# at 4x real time. A second CTest job beside them would steal that time.
+set_tests_properties(ev3.run ev3.sim_in_loop PROPERTIES RUN_SERIAL TRUE)

@@ -400,8 +400,16 @@ TEST_F(Ev3Tree, LoopTicksAtItsRateAndTracesEveryTick) {
     EXPECT_GE(s.last_t, 0.9); // ticked up to the end ...
     EXPECT_LT(s.last_t, 1.0); // ... and not past it
     std::ifstream in(root / "loop.csv");
-    long lines = 0;
-    for (std::string l; std::getline(in, l);) ++lines;
+    long lines = 0, early = 0;
+    std::string first_early;
+    for (std::string l; std::getline(in, l); ++lines) {
+        if (lines == 0) continue; // the header
+        // Whatever the load: the k-th tick (from 0) never runs before its slot at 0.02 k.
+        const double tick_t = std::stod(l.substr(0, l.find(',')));
+        if (tick_t < 0.02 * static_cast<double>(lines - 1) - 1e-3 && early++ == 0)
+            first_early = "tick " + std::to_string(lines - 1) + " at " + l.substr(0, l.find(','));
+    }
+    EXPECT_EQ(early, 0) << "ticks before their slot, the first: " << first_early;
     EXPECT_EQ(lines, s.ticks + 1);
     EXPECT_EQ(c.state_path(), "Search/Wander");
     const long left = std::stol(get(root / "tacho-motor/motor2/duty_cycle_sp"));
