@@ -10,7 +10,11 @@ unplug() { # WHAT DIR WANT_IN_MESSAGE
   ev3_start --sysfs-root "$sys" --trace "$tmp/run.csv"
   wait_for 20 "both wheels in run-direct" running
   wait_for 10 "both wheels forward" wheels -gt -gt
-  rm -rf "$2"
+  # At once, as the kernel drops a sysfs folder: `rm -rf` takes its files one
+  # by one, and forager-ev3 could stop a wheel through a command file not yet
+  # removed (it then does not report the wheel as unstoppable).
+  rm -rf "$tmp/unplugged"
+  mv "$2" "$tmp/unplugged"
   wait_for 10 "forager-ev3 to exit after the $1 was removed" exited
   ev3_wait
   [ "$rc" -eq 3 ] || fail "exit $rc after the $1 was removed, want 3"
