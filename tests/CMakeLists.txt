@@ -20,7 +20,8 @@ add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
 
 # The simulated world.
-add_executable(forager_sim_tests sim_world_test.cpp sim_scenario_test.cpp sim_sweep_test.cpp sim_picture_test.cpp)
+add_executable(forager_sim_tests sim_world_test.cpp sim_scenario_test.cpp sim_sweep_test.cpp sim_picture_test.cpp
+  sim_faults_test.cpp)
 target_compile_definitions(forager_sim_tests PRIVATE FORAGER_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(forager_sim_tests PRIVATE forager_sim GTest::gtest_main forager_warnings)
 gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
@@ -32,6 +33,8 @@ gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 
 # The command line as a user meets it: exit codes and one-line errors.
 add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:forager>)
+# Every output file over an old one, with no write able to succeed (ulimit -f 0).
+add_test(NAME cli.atomic_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/atomic_write_test.sh $<TARGET_FILE:forager>)
 
 # forager-ev3: its hardware layer on the host, the ARM program under qemu.
 add_subdirectory(ev3)
