@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The broken variants of the fixed chart (mutation_variants.hpp), compiled once
+# for the checker's mutation tests and the SPIN cross-check. Each variant is a
+# whole Boost.MSM machine: with debug info one file of them needs 21 GB and
+# 6 minutes to compile under ASan (1.4 GB and 36 s without), so none has any.
+set(mutation_variant_sources mutation_top.cpp mutation_home.cpp mutation_search.cpp)
+add_library(forager_mutants STATIC ${mutation_variant_sources} mutation_catalog.cpp)
+target_link_libraries(forager_mutants PUBLIC forager_charts PRIVATE forager_warnings)
+set_source_files_properties(${mutation_variant_sources} PROPERTIES COMPILE_OPTIONS "-g0")
+
 add_executable(forager_tests
   predicates_test.cpp
   negotiators_test.cpp
@@ -9,12 +18,8 @@ add_executable(forager_tests
   controller_test.cpp
   dot_test.cpp
   mutation_test.cpp
-  mutation_more_test.cpp
   replay_test.cpp)
-target_link_libraries(forager_tests PRIVATE forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
-# Each mutation variant is a whole Boost.MSM machine: with debug info one file
-# needs 21 GB and 6 minutes to compile under ASan (1.4 GB and 36 s without).
-set_source_files_properties(mutation_test.cpp mutation_more_test.cpp PROPERTIES COMPILE_OPTIONS "-g0")
+target_link_libraries(forager_tests PRIVATE forager_mutants forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
 target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:forager>")
 add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
