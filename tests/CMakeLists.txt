@@ -32,7 +32,7 @@ gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
 
 # SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
 add_executable(forager_spin_tests spin_crosscheck_test.cpp)
-target_link_libraries(forager_spin_tests PRIVATE forager_verify GTest::gtest_main forager_warnings)
+target_link_libraries(forager_spin_tests PRIVATE forager_mutants forager_verify GTest::gtest_main forager_warnings)
 gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS spin)
 
 # The command line as a user meets it: exit codes and one-line errors.

@@ -1,8 +1,11 @@
 // SPIN's verdicts on the exported Promela model equal forager's, check by
-// check, on both charts. Needs Debian's spin and a C compiler (setup.sh).
+// check, on both charts and on every broken variant of `fixed`
+// (mutation_variants.hpp). Needs Debian's spin and a C compiler (setup.sh).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "mutation_catalog.hpp"
 #include "statecharts/chart.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
@@ -26,15 +30,17 @@ struct Pan {
     std::string output;
 };
 
+// One chart as a Promela model in its own temporary folder, and the pan
+// verifiers built from it.
 class Spin {
 public:
-    // "fixed", or "fixed:edge-follow" for the chart with the paper's first exit strategy.
-    explicit Spin(const std::string& chart) : dir_(fs::temp_directory_path() / ("forager_spin_" + chart + "_" + std::to_string(::getpid()))) {
+    // `label` names the folder; `chart` is what SPIN sees, through to_promela.
+    Spin(const std::string& label, std::unique_ptr<Chart> chart)
+        : dir_(fs::temp_directory_path() / ("forager_spin_" + label + "_" + std::to_string(::getpid()))), chart_(std::move(chart)) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
-        const auto colon = chart.find(':');
-        chart_ = make_chart(chart.substr(0, colon), colon == std::string::npos ? ExitMode::BackoffTurn : ExitMode::EdgeFollow);
-        std::ofstream(dir_ / "model.pml") << verify::to_promela(chart_->graph());
+        model_ = verify::to_promela(chart_->graph());
+        std::ofstream(dir_ / "model.pml") << model_;
     }
     ~Spin() {
         std::error_code ec;
@@ -43,13 +49,19 @@ public:
     Spin(const Spin&) = delete;
     Spin& operator=(const Spin&) = delete;
     const Chart& chart() const { return *chart_; }
+    const std::string& model() const { return model_; }
 
-    // spin -a [-Dflag] model.pml && cc [-DNP] -o pan pan.c && ./pan ARGS
+    // spin -a [-Dflag] model.pml && cc [-DNP] -o panK pan.c && ./panK ARGS; a
+    // pan built with the same flags before is run again, not rebuilt.
     Pan run(const std::string& spin_flag, const std::string& cc_flag, const std::string& pan_args) {
-        const std::string cmd = "cd '" + dir_.string() + "' && spin " + spin_flag + " -a model.pml >spin.log 2>&1 && cc " +
-                                cc_flag + " -o pan pan.c >cc.log 2>&1 && ./pan -m1000000 " + pan_args + " >pan.log 2>&1";
+        auto [it, fresh] = built_.emplace(spin_flag + " " + cc_flag, "pan" + std::to_string(built_.size()));
+        const std::string pan = it->second;
+        std::string cmd = "cd '" + dir_.string() + "'";
+        if (fresh) cmd += " && spin " + spin_flag + " -a model.pml >spin.log 2>&1 && cc " + cc_flag + " -o " + pan + " pan.c >cc.log 2>&1";
+        cmd += " && ./" + pan + " -m1000000 -w18 " + pan_args + " >pan.log 2>&1";
         Pan p;
         if (std::system(cmd.c_str()) != 0) {
+            built_.erase(it);
             p.output = "failed: " + cmd;
             return p;
         }
@@ -65,23 +77,68 @@ public:
 private:
     fs::path dir_;
     std::unique_ptr<Chart> chart_;
+    std::string model_;
+    std::map<std::string, std::string> built_; // "spin_flag cc_flag" -> the pan built with them
 };
 
-// SPIN's verdict for one of forager's checks: true = holds.
-bool spin_holds(Spin& spin, const std::string& check, std::string& why) {
-    Pan p;
-    if (check == "unreachable") {
-        p = spin.run("", "-DNOCLAIM", "");
-        // Rows that never fire show up as unreached "fired = N" statements.
-        std::set<int> unreached;
-        const std::regex fired("\"fired = (\\d+)\"");
-        for (auto it = std::sregex_iterator(p.output.begin(), p.output.end(), fired); it != std::sregex_iterator(); ++it)
-            unreached.insert(std::stoi((*it)[1]));
-        why = p.output;
-        EXPECT_TRUE(p.complete) << why;
-        return p.errors == 0 && unreached.empty();
+// What was never reached: row indices and state indices (composites included).
+struct Unreached {
+    std::set<int> rows;
+    std::set<int> states;
+};
+
+// forager's unreachable findings, read back into indices. Every finding must
+// name a state or a row (checks.cpp words them).
+Unreached forager_unreached(const verify::CheckResult& c, const ChartGraph& g) {
+    Unreached u;
+    for (const auto& f : c.findings) {
+        bool known = false;
+        for (std::size_t s = 1; s < g.states.size(); ++s)
+            if (f.summary == "state " + g.states[s].path + " is never active") known = u.states.insert(static_cast<int>(s)).second;
+        for (std::size_t r = 0; r < g.rows.size(); ++r) {
+            const auto& row = g.rows[r];
+            const std::string named = "'" + row.guard + "'" + (row.negotiator.empty() ? "" : " (" + row.negotiator + ")");
+            if (f.summary == "row " + g.states[static_cast<std::size_t>(row.source)].path + " -> " +
+                                 g.states[static_cast<std::size_t>(row.target)].path + " " + named + " never fires")
+                known = u.rows.insert(static_cast<int>(r)).second;
+        }
+        EXPECT_TRUE(known) << "not a state or row of the chart: " << f.summary;
     }
-    if (check == "livelock") p = spin.run("", "-DNP", "-l");
+    return u;
+}
+
+// SPIN's unreached statements, read back into indices: a row whose
+// "fired = N" never ran; a leaf whose "leaf = N" never ran in any copy of
+// find_leaf() (the copy before the loop reaches the initial leaf alone); a
+// composite all of whose children are unreached.
+Unreached spin_unreached(const Pan& p, const ChartGraph& g, const std::string& model) {
+    Unreached u;
+    const std::regex fired("\"fired = (\\d+)\""), leaf("\"leaf = (\\d+)\"");
+    for (auto it = std::sregex_iterator(p.output.begin(), p.output.end(), fired); it != std::sregex_iterator(); ++it)
+        u.rows.insert(std::stoi((*it)[1]));
+    std::map<int, int> leaf_misses;
+    for (auto it = std::sregex_iterator(p.output.begin(), p.output.end(), leaf); it != std::sregex_iterator(); ++it)
+        ++leaf_misses[std::stoi((*it)[1])];
+    int copies = 0;
+    for (auto at = model.find("find_leaf();"); at != std::string::npos; at = model.find("find_leaf();", at + 1)) ++copies;
+    for (auto [l, misses] : leaf_misses)
+        if (misses == copies) u.states.insert(l);
+    // Children come after their parent in g.states: decide them first.
+    for (std::size_t s = g.states.size(); s-- > 1;) {
+        const auto& kids = g.states[s].children;
+        if (g.states[s].composite && std::all_of(kids.begin(), kids.end(), [&](int k) { return u.states.count(k) > 0; }))
+            u.states.insert(static_cast<int>(s));
+    }
+    return u;
+}
+
+// SPIN's verdict for one of forager's checks: true = holds. For
+// `unreachable`, also which rows and states, compared with forager's.
+bool spin_holds(Spin& spin, const verify::CheckResult& c, std::string& why) {
+    const std::string& check = c.name;
+    Pan p;
+    if (check == "unreachable") p = spin.run("-o3", "-DNOCLAIM", ""); // -o3: no statement merging, so each "fired = N" is listed on its own
+    else if (check == "livelock") p = spin.run("", "-DNP", "-l");
     else if (check == "deadlock") p = spin.run("", "", "-a -N deadlock");
     else if (check == "live.grasp-released") p = spin.run("", "", "-a -N live_grasp");
     else if (check == "live.battery-stops-home") p = spin.run("", "", "-a -N live_battery");
@@ -89,35 +146,70 @@ bool spin_holds(Spin& spin, const std::string& check, std::string& why) {
     why = p.output;
     EXPECT_GE(p.errors, 0) << why;
     EXPECT_TRUE(p.complete) << why;
-    return p.errors == 0;
+    if (check != "unreachable") return p.errors == 0;
+    const ChartGraph& g = spin.chart().graph();
+    const Unreached ours = forager_unreached(c, g), spins = spin_unreached(p, g, spin.model());
+    EXPECT_EQ(spins.rows, ours.rows) << "rows that never fire: SPIN's, then forager's";
+    EXPECT_EQ(spins.states, ours.states) << "states never active: SPIN's, then forager's";
+    return p.errors == 0 && spins.rows.empty() && spins.states.empty();
+}
+
+// SPIN's verdicts on every check of `chart`, each compared with forager's.
+// Returns the names of the checks SPIN finds violated, in report order.
+std::vector<std::string> spin_agrees(const std::string& label, std::unique_ptr<Chart> chart) {
+    Spin spin(label, std::move(chart));
+    const verify::Report report = verify::check_chart(spin.chart());
+    EXPECT_EQ(report.checks.size(), 11u);
+    std::vector<std::string> violated;
+    for (const auto& c : report.checks) {
+        std::string why;
+        const bool spin_says = spin_holds(spin, c, why);
+        EXPECT_EQ(spin_says, c.holds()) << label << " " << c.name << ": forager says "
+                                        << (c.holds() ? "holds" : "violated") << ", SPIN says "
+                                        << (spin_says ? "holds" : "violated") << "\n" << why;
+        if (!spin_says) violated.push_back(c.name);
+    }
+    return violated;
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& i) {
+    std::string n = i.param;
+    for (char& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    return n;
+}
+
+std::vector<std::string> broken_variants() {
+    std::vector<std::string> names;
+    for (const auto& m : mutation::mutants())
+        if (!m.breaks.empty()) names.push_back(m.name);
+    return names;
 }
 
 } // namespace
 
+// The shipped charts: "fixed", or "fixed:edge-follow" for the chart with the
+// paper's first exit strategy.
 class SpinAgrees : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed", "fixed:edge-follow"),
-                         [](const ::testing::TestParamInfo<std::string>& i) {
-                             std::string n = i.param;
-                             for (char& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed", "fixed:edge-follow"), test_name);
 
 TEST_P(SpinAgrees, OnEveryCheck) {
-    Spin spin(GetParam());
-    const verify::Report report = verify::check_chart(spin.chart());
-    ASSERT_EQ(report.checks.size(), 11u);
-    int violated = 0;
-    for (const auto& c : report.checks) {
-        std::string why;
-        const bool spin_says = spin_holds(spin, c.name, why);
-        EXPECT_EQ(spin_says, c.holds()) << GetParam() << " " << c.name << ": forager says "
-                                        << (c.holds() ? "holds" : "violated") << ", SPIN says "
-                                        << (spin_says ? "holds" : "violated") << "\n" << why;
-        violated += c.holds() ? 0 : 1;
-    }
+    const std::string& chart = GetParam();
+    const auto colon = chart.find(':');
+    const auto violated = spin_agrees(chart, make_chart(chart.substr(0, colon),
+                                                        colon == std::string::npos ? ExitMode::BackoffTurn : ExitMode::EdgeFollow));
     // The paper chart must give SPIN something to find, the fixed one nothing.
-    if (GetParam().rfind("paper", 0) == 0) EXPECT_GE(violated, 5);
-    else EXPECT_EQ(violated, 0);
+    if (chart.rfind("paper", 0) == 0) EXPECT_GE(violated.size(), 5u);
+    else EXPECT_TRUE(violated.empty()) << ::testing::PrintToString(violated);
+}
+
+// Each broken variant: SPIN finds exactly the checks its break violates
+// (the control is the fixed chart, checked above).
+class SpinAgreesOnVariant : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Variants, SpinAgreesOnVariant, ::testing::ValuesIn(broken_variants()), test_name);
+
+TEST_P(SpinAgreesOnVariant, OnEveryCheck) {
+    const mutation::Mutant& m = mutation::mutant_named(GetParam());
+    EXPECT_EQ(spin_agrees(m.name, m.make()), m.breaks);
 }
 
 TEST(Promela, SwitchNamesFollowTheChecks) {
