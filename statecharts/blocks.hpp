@@ -20,11 +20,11 @@ struct Rest : Leaf<Phase::Rest> { static constexpr const char* name = "Rest"; };
 struct Stopped : Leaf<Phase::Stopped> { static constexpr const char* name = "Stopped"; };
 struct Grasp : Leaf<Phase::Grasp> {
     static constexpr const char* name = "Grasp";
-    static constexpr Mission mission = Mission::CollectObject;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject;
 };
 struct Release : Leaf<Phase::Release> {
     static constexpr const char* name = "Release";
-    static constexpr Mission mission = Mission::CollectObject;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject;
     static constexpr bool delivers = true; // at the hive (fixed's Reopen opens the gripper elsewhere)
 };
 
@@ -32,9 +32,9 @@ struct Release : Leaf<Phase::Release> {
 // turn. `Extra...` are conjuncts a chart adds to the inner row (fixed: battery
 // low goes home at once, before the submachine's own step).
 template <class... Extra>
-struct ExitHome_ : Machine<ExitHome_<Extra...>> {
+struct ExitByBackoff_ : Machine<ExitByBackoff_<Extra...>> {
     static constexpr const char* name = "ExitHome";
-    static constexpr Mission mission = Mission::ExitHome;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::ExitHome;
     using initial_state = Backoff;
     struct transition_table : boost::mpl::vector<
         //  source    target  guard
@@ -47,13 +47,13 @@ struct ExitHome_ : Machine<ExitHome_<Extra...>> {
 // search". Back off and turn, which leaves the line the robot came home along
 // on its left; follow it away from home for exit_follow_s; then turn in,
 // away from the line (wandering off on the line, the first edge backs the
-// robot off over it). The chart leaves on `turn_done` as from ExitHome_: in
+// robot off over it). The chart leaves on `turn_done` as from ExitByBackoff_: in
 // the first Turn the submachine's own row goes first (UML, Boost.MSM).
 struct TurnIn : Leaf<Phase::Turn> { static constexpr const char* name = "TurnIn"; };
 template <class... Extra>
 struct ExitAlongLine_ : Machine<ExitAlongLine_<Extra...>> {
     static constexpr const char* name = "ExitHome";
-    static constexpr Mission mission = Mission::ExitHome;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::ExitHome;
     using initial_state = Backoff;
     struct transition_table : boost::mpl::vector<
         //  source     target     guard
@@ -70,7 +70,7 @@ struct ExitAlongLine_ : Machine<ExitAlongLine_<Extra...>> {
 template <class Avoid, class LineSeen, class Bumped>
 struct Return_ : Machine<Return_<Avoid, LineSeen, Bumped>> {
     static constexpr const char* name = "Return";
-    static constexpr Mission mission = Mission::CollectObject; // when carrying
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject; // when carrying
     static constexpr bool heads_home = true;
     using initial_state = Straight;
     struct transition_table : boost::mpl::vector<
@@ -86,7 +86,7 @@ struct Return_ : Machine<Return_<Avoid, LineSeen, Bumped>> {
 template <class Return, class RestWhen>
 struct Night_ : Machine<Night_<Return, RestWhen>> {
     static constexpr const char* name = "Night";
-    static constexpr Mission mission = Mission::ReturnToHive;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::ReturnToHive;
     using initial_state = Return;
     struct transition_table : boost::mpl::vector<
         //  source   target  guard
@@ -98,7 +98,7 @@ struct Night_ : Machine<Night_<Return, RestWhen>> {
 template <class Return>
 struct BatteryLow_ : Machine<BatteryLow_<Return>> {
     static constexpr const char* name = "BatteryLow";
-    static constexpr Mission mission = Mission::BatteryLow;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::BatteryLow;
     using initial_state = Return;
     struct transition_table : boost::mpl::vector<
         //  source   target    guard

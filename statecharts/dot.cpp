@@ -91,7 +91,7 @@ std::string summary(const ChartGraph& g) {
         const auto& s = g.states[i];
         const bool initial = g.states[static_cast<std::size_t>(s.parent)].initial_child == static_cast<int>(i);
         o << "  " << std::string(static_cast<std::size_t>(s.depth - 1) * 2, ' ') << (initial ? "*" : " ") << s.name;
-        if (!s.composite) o << "  [" << mission_name(s.mission) << ": " << phase_name(s.phase) << "]";
+        if (!s.composite) o << "  [" << advanced_name(s.advanced) << ": " << phase_name(s.phase) << "]";
         o << "\n";
     }
     o << "rows:\n";

@@ -9,7 +9,7 @@ namespace {
 using namespace forager::fixed_parts;
 
 // Guards of rows leaving one state are disjoint, and battery low wins everywhere.
-// `Exit`: how the robot leaves home, ExitHome_ or ExitAlongLine_ (blocks.hpp).
+// `Exit`: how the robot leaves home, ExitByBackoff_ or ExitAlongLine_ (blocks.hpp).
 template <class Exit>
 struct Fixed_ : Machine<Fixed_<Exit>> {
     using ExitHome = Exit;
@@ -48,7 +48,7 @@ template <class Exit> using Fixed = Sub<Fixed_<Exit>>;
 
 std::unique_ptr<Chart> make_fixed_chart(ExitMode exit) {
     if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>>>("fixed");
-    return msm_reflect::make_instance<Fixed<ExitHome>>("fixed");
+    return msm_reflect::make_instance<Fixed<ExitByBackoff>>("fixed");
 }
 
 } // namespace forager

@@ -52,11 +52,11 @@ struct AvoidObstacle_ : Machine<AvoidObstacle_<Extra...>> {
 using AvoidEdges = Sub<AvoidEdges_<no<batt_low>>>;       // while searching
 using AvoidObstacle = Sub<AvoidObstacle_<no<batt_low>>>; // while searching
 using ReturnAvoid = Sub<AvoidObstacle_<>>;               // on the way home
-using ExitHome = Sub<ExitHome_<no<batt_low>>>;
+using ExitByBackoff = Sub<ExitByBackoff_<no<batt_low>>>; // fixed's default exit (ExitMode::BackoffTurn)
 
 struct Search_ : Machine<Search_> {
     static constexpr const char* name = "Search";
-    static constexpr Mission mission = Mission::Search;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::Search;
     using initial_state = Wander;
     struct transition_table : boost::mpl::vector<
         //  source   target   guard
@@ -78,7 +78,7 @@ using Search = Sub<Search_>;
 template <class Avoid, class LineSeen, class Bumped>
 struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
     static constexpr const char* name = "Return";
-    static constexpr Mission mission = Mission::CollectObject; // when carrying
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject; // when carrying
     static constexpr bool heads_home = true;
     using initial_state = Straight;
     struct transition_table : boost::mpl::vector<
@@ -102,7 +102,7 @@ using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<in_the_way>>, all<in
 // out of home, run here, backed blindly over the line (change 19).
 struct Reopen : Leaf<Phase::Release> {
     static constexpr const char* name = "Reopen";
-    static constexpr Mission mission = Mission::CollectObject;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject;
 };
 
 using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;

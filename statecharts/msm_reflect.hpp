@@ -28,7 +28,7 @@ template <class S> struct heads_home<S, std::void_t<decltype(S::heads_home)>> : 
 template <class S, class = void> struct delivers : std::false_type {};
 template <class S> struct delivers<S, std::void_t<decltype(S::delivers)>> : std::bool_constant<S::delivers> {};
 template <class S, class = void> struct has_mission : std::false_type {};
-template <class S> struct has_mission<S, std::void_t<decltype(S::mission)>> : std::true_type {};
+template <class S> struct has_mission<S, std::void_t<decltype(S::advanced)>> : std::true_type {};
 
 template <class M>
 void read_machine(ChartGraph& g, int self);
@@ -49,9 +49,9 @@ int add_state(ChartGraph& g, int parent) {
     // belongs to that behavior (Return is Collect Object at the top level but
     // Return to Hive inside Night).
     if constexpr (has_mission<S>::value) {
-        if (s.depth == 1) s.mission = S::mission;
+        if (s.depth == 1) s.advanced = S::advanced;
     }
-    if (s.depth > 1) s.mission = g.states[static_cast<std::size_t>(parent)].mission;
+    if (s.depth > 1) s.advanced = g.states[static_cast<std::size_t>(parent)].advanced;
     g.states.push_back(s);
     return static_cast<int>(g.states.size()) - 1;
 }

@@ -26,7 +26,7 @@ using Avoid = Sub<Avoid_>;
 // Search = Wandering + Avoid Edges + Avoid Obstacle (section 2).
 struct Search_ : Machine<Search_> {
     static constexpr const char* name = "Search";
-    static constexpr Mission mission = Mission::Search;
+    static constexpr AdvancedBehavior advanced = AdvancedBehavior::Search;
     using initial_state = Wander;
     struct transition_table : boost::mpl::vector<
         //  source   target   guard
@@ -44,7 +44,7 @@ using Return = Sub<Return_<Avoid, edge, all<touch, R<N::N7>>>>;
 using Night = Sub<Night_<Return, R<N::paper::N8>>>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
 
-// `Exit`: how the robot leaves home, ExitHome_ or ExitAlongLine_ (blocks.hpp).
+// `Exit`: how the robot leaves home, ExitByBackoff_ or ExitAlongLine_ (blocks.hpp).
 template <class Exit>
 struct Paper_ : Machine<Paper_<Exit>> {
     using ExitHome = Exit;
@@ -80,7 +80,7 @@ template <class Exit> using Paper = Sub<Paper_<Exit>>;
 
 std::unique_ptr<Chart> make_paper_chart(ExitMode exit) {
     if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Paper<Sub<ExitAlongLine_<>>>>("paper");
-    return msm_reflect::make_instance<Paper<Sub<ExitHome_<>>>>("paper");
+    return msm_reflect::make_instance<Paper<Sub<ExitByBackoff_<>>>>("paper");
 }
 
 } // namespace forager

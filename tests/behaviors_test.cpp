@@ -90,26 +90,26 @@ TEST(Rest, StopsEverything) { EXPECT_EQ(general::rest(), (MotorCommand{0, 0, 0})
 TEST(AdvancedBehaviors, SearchPicksAvoidEdgesOrObstacleByTrigger) {
     Params p;
     advanced::Behaviors b = advanced::Behaviors::seeded(1);
-    b.enter(Mission::Search, Phase::Backoff, Predicates{}.set(Pred::edge));
-    EXPECT_STREQ(b.behavior(Mission::Search, Phase::Backoff), "Avoid Edges");
-    b.enter(Mission::Search, Phase::Backoff, Predicates{}.set(Pred::touch));
-    EXPECT_STREQ(b.behavior(Mission::Search, Phase::Backoff), "Avoid Obstacle");
-    EXPECT_EQ(b.act(Mission::Search, Phase::Backoff, Readings{}, 0, p), basic::backoff(p.backoff_power));
-    EXPECT_STREQ(b.behavior(Mission::Search, Phase::Wander), "Wandering");
+    b.enter(AdvancedBehavior::Search, Phase::Backoff, Predicates{}.set(Pred::edge));
+    EXPECT_STREQ(b.behavior(AdvancedBehavior::Search, Phase::Backoff), "Avoid Edges");
+    b.enter(AdvancedBehavior::Search, Phase::Backoff, Predicates{}.set(Pred::touch));
+    EXPECT_STREQ(b.behavior(AdvancedBehavior::Search, Phase::Backoff), "Avoid Obstacle");
+    EXPECT_EQ(b.act(AdvancedBehavior::Search, Phase::Backoff, Readings{}, 0, p), basic::backoff(p.backoff_power));
+    EXPECT_STREQ(b.behavior(AdvancedBehavior::Search, Phase::Wander), "Wandering");
 }
 
 TEST(AdvancedBehaviors, CollectReturnAndBatteryLowComposeGeneralOnes) {
     Params p;
     advanced::Behaviors b = advanced::Behaviors::seeded(1);
     Readings r;
-    EXPECT_EQ(b.act(Mission::CollectObject, Phase::Grasp, r, 0, p), basic::grasp(p.gripper_power));
-    EXPECT_EQ(b.act(Mission::CollectObject, Phase::Release, r, 0, p), basic::release(p.gripper_power));
-    EXPECT_EQ(b.act(Mission::CollectObject, Phase::EdgeFollow, r, 0, p), general::edge_following(r.floor_light, p));
-    EXPECT_EQ(b.act(Mission::ReturnToHive, Phase::Rest, r, 0, p), general::rest());
-    EXPECT_STREQ(b.behavior(Mission::ReturnToHive, Phase::Straight), "Scan for Hive");
-    EXPECT_EQ(b.act(Mission::BatteryLow, Phase::Stopped, r, 0, p), general::rest());
-    EXPECT_STREQ(b.behavior(Mission::BatteryLow, Phase::Stopped), "Battery Low");
-    EXPECT_EQ(b.act(Mission::ExitHome, Phase::Backoff, r, 0, p), basic::backoff(p.backoff_power));
+    EXPECT_EQ(b.act(AdvancedBehavior::CollectObject, Phase::Grasp, r, 0, p), basic::grasp(p.gripper_power));
+    EXPECT_EQ(b.act(AdvancedBehavior::CollectObject, Phase::Release, r, 0, p), basic::release(p.gripper_power));
+    EXPECT_EQ(b.act(AdvancedBehavior::CollectObject, Phase::EdgeFollow, r, 0, p), general::edge_following(r.floor_light, p));
+    EXPECT_EQ(b.act(AdvancedBehavior::ReturnToHive, Phase::Rest, r, 0, p), general::rest());
+    EXPECT_STREQ(b.behavior(AdvancedBehavior::ReturnToHive, Phase::Straight), "Scan for Hive");
+    EXPECT_EQ(b.act(AdvancedBehavior::BatteryLow, Phase::Stopped, r, 0, p), general::rest());
+    EXPECT_STREQ(b.behavior(AdvancedBehavior::BatteryLow, Phase::Stopped), "Battery Low");
+    EXPECT_EQ(b.act(AdvancedBehavior::ExitHome, Phase::Backoff, r, 0, p), basic::backoff(p.backoff_power));
 }
 
 TEST(AdvancedBehaviors, WheelsTurnExactlyInTheDrivingPhases) {
@@ -117,12 +117,12 @@ TEST(AdvancedBehaviors, WheelsTurnExactlyInTheDrivingPhases) {
     Readings r;
     r.floor_light = 75;
     advanced::Behaviors b = advanced::Behaviors::seeded(1);
-    const std::pair<Mission, Phase> cases[] = {
-        {Mission::Search, Phase::Wander},          {Mission::Search, Phase::Backoff},
-        {Mission::Search, Phase::Turn},            {Mission::CollectObject, Phase::Grasp},
-        {Mission::CollectObject, Phase::Straight}, {Mission::CollectObject, Phase::EdgeFollow},
-        {Mission::CollectObject, Phase::Release},  {Mission::ReturnToHive, Phase::Rest},
-        {Mission::BatteryLow, Phase::Stopped},     {Mission::ExitHome, Phase::Turn}};
+    const std::pair<AdvancedBehavior, Phase> cases[] = {
+        {AdvancedBehavior::Search, Phase::Wander},          {AdvancedBehavior::Search, Phase::Backoff},
+        {AdvancedBehavior::Search, Phase::Turn},            {AdvancedBehavior::CollectObject, Phase::Grasp},
+        {AdvancedBehavior::CollectObject, Phase::Straight}, {AdvancedBehavior::CollectObject, Phase::EdgeFollow},
+        {AdvancedBehavior::CollectObject, Phase::Release},  {AdvancedBehavior::ReturnToHive, Phase::Rest},
+        {AdvancedBehavior::BatteryLow, Phase::Stopped},     {AdvancedBehavior::ExitHome, Phase::Turn}};
     for (auto [m, ph] : cases) {
         const MotorCommand c = b.act(m, ph, r, 0, p);
         EXPECT_EQ(c.left != 0 || c.right != 0, wheels_turn(ph)) << phase_name(ph);

@@ -11,10 +11,10 @@
 
 using namespace forager;
 using forager::testing::Drive;
-using forager::testing::World;
+using forager::testing::Sensed;
 
 namespace {
-World field() { return World{}.white().no_object().far(); }
+Sensed field() { return Sensed{}.white().no_object().far(); }
 
 bool contains_in_order(const std::vector<std::string>& seq, const std::vector<std::string>& want) {
     auto it = seq.begin();
@@ -42,7 +42,7 @@ void collect_one(Drive& d) {
     ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0));
     EXPECT_EQ(d.last, (MotorCommand{30, 30, 0})) << "straight run to the line";
     ASSERT_TRUE(d.until("Return/EdgeFollow", field().object().line(), 1.2));
-    d.run(2.0, World{}.object().far().white());
+    d.run(2.0, Sensed{}.object().far().white());
     ASSERT_TRUE(d.until("Release", field().object().hive(), 0.1));
     d.run(0.1, field().object().hive());
     EXPECT_LT(d.last.gripper, 0) << "Release opens the gripper";
@@ -134,7 +134,7 @@ TEST_P(BothCharts, SameSeedSameCommandsOtherSeedOthers) {
     Drive d1(GetParam(), a), d2(GetParam(), a), d3(GetParam(), b);
     bool differs = false;
     for (int i = 0; i < 2000; ++i) {
-        const World w = (i % 400 == 200) ? field().line() : field();
+        const Sensed w = (i % 400 == 200) ? field().line() : field();
         d1.tick(w);
         d2.tick(w);
         d3.tick(w);
@@ -147,7 +147,7 @@ TEST_P(BothCharts, SameSeedSameCommandsOtherSeedOthers) {
 
 TEST_P(BothCharts, NanReadingIsRefusedByName) {
     Drive d(GetParam());
-    World w = field();
+    Sensed w = field();
     w.r.floor_light = std::nan("");
     try {
         d.tick(w);
@@ -196,7 +196,7 @@ TEST(FixedChart, LeavesACrowdedHomeArea) {
 
 TEST(FixedChart, MeetingTheLineTurnsLeftForOneSecondBeforeFollowingIt) {
     // Facing the line, a left turn puts it on the robot's right, the side the
-    // edge follower keeps it on (docs/fixed-chart.md row 15).
+    // edge follower keeps it on (docs/fixed-chart.md change 15).
     Drive d("fixed");
     d.run(1.0, field());
     ASSERT_TRUE(d.until("Grasp", field().object()));
@@ -221,7 +221,7 @@ void carry_to_the_line(Drive& d, double to_follow_s) {
 
 TEST(FixedChart, ATouchNearTheHiveOnTheWayHomeIsThePileAndDoesNotTurnItBack) {
     // Delivered objects lie where the robot stopped for the hive: the next
-    // return presses them just before it sees the hive (docs/fixed-chart.md row 18).
+    // return presses them just before it sees the hive (docs/fixed-chart.md change 18).
     Drive d("fixed");
     ASSERT_NO_FATAL_FAILURE(carry_to_the_line(d, 1.2));
     d.run(2.0, field().object().near_hive().touch());
@@ -273,7 +273,7 @@ TEST(FixedChart, ABackoffThatEndsOnTheLineTurnsAwayFromItWithoutBackingOffAgain)
 }
 
 TEST(FixedChart, TurningOnTheLineAnObstacleBacksOffOnlyOnceTheSensorIsOffTheLine) {
-    // As row 12: backing off from an obstacle while on the line would carry the
+    // As change 12: backing off from an obstacle while on the line would carry the
     // robot over it.
     Drive d("fixed");
     ASSERT_NO_FATAL_FAILURE(back_off_along_the_line(d));
@@ -285,7 +285,7 @@ TEST(FixedChart, TurningOnTheLineAnObstacleBacksOffOnlyOnceTheSensorIsOffTheLine
 
 TEST(FixedChart, AGripperClosedOnNothingOpensAndSearchesOnWhereItIs) {
     // No backoff: backing blindly from where an object was seen took the
-    // robot over the line (docs/fixed-chart.md row 19).
+    // robot over the line (docs/fixed-chart.md change 19).
     Drive d("fixed");
     d.run(1.0, field());
     ASSERT_TRUE(d.until("Grasp", field().object(), 0.1));

@@ -9,18 +9,18 @@
 
 namespace forager::testing {
 
-// The world as the robot's sensors see it.
-struct World {
+// The world as the robot's sensors see it (not sim::World: no physics, just readings).
+struct Sensed {
     Readings r;
-    World& white() { r.floor_light = 75; return *this; }
-    World& line() { r.floor_light = 8; return *this; }
-    World& object() { r.gripper_light = 80; return *this; }
-    World& no_object() { r.gripper_light = 10; return *this; }
-    World& hive() { r.ultrasonic_cm = 30; return *this; }
-    World& far() { r.ultrasonic_cm = 200; return *this; }
-    World& near_hive() { r.ultrasonic_cm = 60; return *this; } // near_hive, not yet hive
-    World& touch(bool t = true) { r.touch = t; return *this; }
-    World& battery(double mv) { r.battery_mv = mv; return *this; }
+    Sensed& white() { r.floor_light = 75; return *this; }
+    Sensed& line() { r.floor_light = 8; return *this; }
+    Sensed& object() { r.gripper_light = 80; return *this; }
+    Sensed& no_object() { r.gripper_light = 10; return *this; }
+    Sensed& hive() { r.ultrasonic_cm = 30; return *this; }
+    Sensed& far() { r.ultrasonic_cm = 200; return *this; }
+    Sensed& near_hive() { r.ultrasonic_cm = 60; return *this; } // near_hive, not yet hive
+    Sensed& touch(bool t = true) { r.touch = t; return *this; }
+    Sensed& battery(double mv) { r.battery_mv = mv; return *this; }
 };
 
 // The avoid submachines by chart: `paper` has one Avoid for edges and the
@@ -39,7 +39,7 @@ struct Drive {
     std::vector<std::string> visited; // leaf paths, consecutive duplicates merged
     std::vector<std::string> fired;   // negotiator (or guard) of every fired row
 
-    void tick(const World& w) {
+    void tick(const Sensed& w) {
         const int before = c.last_row();
         const std::string before_path = c.state_path();
         last = c.tick(w.r, t);
@@ -50,12 +50,12 @@ struct Drive {
         }
         if (visited.empty() || visited.back() != c.state_path()) visited.push_back(c.state_path());
     }
-    void run(double seconds, const World& w) {
+    void run(double seconds, const Sensed& w) {
         const int n = static_cast<int>(seconds / dt + 0.5);
         for (int i = 0; i < n; ++i) tick(w);
     }
     // Ticks until the leaf path is `path`; false if it is not reached in max_s.
-    bool until(const std::string& path, const World& w, double max_s = 600) {
+    bool until(const std::string& path, const Sensed& w, double max_s = 600) {
         for (double waited = 0; waited <= max_s; waited += dt) {
             if (c.state_path() == path) return true;
             tick(w);
@@ -63,7 +63,7 @@ struct Drive {
         return c.state_path() == path;
     }
     // Time spent in `path` starting now (ticks until it is left).
-    double time_in(const std::string& path, const World& w, double max_s = 600) {
+    double time_in(const std::string& path, const Sensed& w, double max_s = 600) {
         const double start = t;
         while (c.state_path() == path && t - start < max_s) tick(w);
         return t - start;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mutation_catalog.hpp"
+#include "statecharts/charts.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
 

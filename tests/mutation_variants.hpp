@@ -58,7 +58,7 @@ template <class Table, class Old, class New> using SwapState = typename swap_sta
 // What msm_reflect reads off a submachine besides its table (the behavior it
 // belongs to, a way home), carried over to its edited copy.
 template <class F, class = void> struct MissionOf {};
-template <class F> struct MissionOf<F, std::void_t<decltype(F::mission)>> { static constexpr Mission mission = F::mission; };
+template <class F> struct MissionOf<F, std::void_t<decltype(F::mission)>> { static constexpr AdvancedBehavior advanced = F::mission; };
 template <class F, class = void> struct HeadsHomeOf {};
 template <class F> struct HeadsHomeOf<F, std::void_t<decltype(F::heads_home)>> { static constexpr bool heads_home = F::heads_home; };
 
@@ -75,6 +75,7 @@ template <class Front, class Table> using Edited = Sub<Edited_<Front, Table>>;
 
 // A copy of the table in statecharts/fixed_chart.cpp (which keeps it to
 // itself); Mutation.ControlIsTheShippedChart shows the copy is faithful.
+using ExitHome = ExitByBackoff; // the state as fixed's table names it
 using FixedTop = mpl::vector<
     //  source     target      guard
     Go< Search,    Grasp,      all<obj, R<N::N3>, no<hive>, no<work_over>, no<batt_low>> >,

@@ -12,7 +12,6 @@ using namespace forager;
 using namespace forager::sim;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // Seed 1's default mission for `seconds`, with a Frame for every control tick.
 MissionResult mission(const Faults& faults, double seconds) {

@@ -16,7 +16,6 @@ using namespace forager;
 using namespace forager::sim;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Arena empty_arena(Vec start, double heading) {
     Arena a;

@@ -12,7 +12,7 @@ bool wanders_holding(const ChartFacts& f, const Graph& g, const Edge& e) {
 
 bool battery_low_not_home(const ChartFacts& f, const Graph& g, const Edge& e) {
     const int leaf = node(g, e.to).leaf;
-    return e.v[Pred::batt_low] && f.mission(leaf) != Mission::BatteryLow && !f.heads_home[static_cast<std::size_t>(leaf)];
+    return e.v[Pred::batt_low] && f.advanced(leaf) != AdvancedBehavior::BatteryLow && !f.heads_home[static_cast<std::size_t>(leaf)];
 }
 
 bool releases_away(const ChartFacts& f, const Graph& g, const Edge& e) {

@@ -95,9 +95,9 @@ ChartFacts::ChartFacts(const ChartGraph& graph) : g(graph) {
         const bool delivers = g.states[static_cast<std::size_t>(entry_leaf[static_cast<std::size_t>(row.target)])].delivers;
         // Out of home to search: from the exit or after the rest, not from a
         // grasp or a return given up (a frozen cycle through those is a trap).
-        const Mission from = mission(row.source);
+        const AdvancedBehavior from = advanced(row.source);
         const bool sets_out =
-            mission(row.target) == Mission::Search && (from == Mission::ExitHome || from == Mission::ReturnToHive);
+            advanced(row.target) == AdvancedBehavior::Search && (from == AdvancedBehavior::ExitHome || from == AdvancedBehavior::ReturnToHive);
         progress[r] = delivers || sets_out;
     }
 }

@@ -52,7 +52,7 @@ struct ChartFacts {
     std::vector<bool> progress;    // [row]: leaves home to search (from ExitHome or Night), or starts a delivery (into Release)
 
     Phase phase(int state) const { return g.states[static_cast<std::size_t>(state)].phase; }
-    Mission mission(int state) const { return g.states[static_cast<std::size_t>(state)].mission; }
+    AdvancedBehavior advanced(int state) const { return g.states[static_cast<std::size_t>(state)].advanced; }
     const std::string& path(int state) const { return g.states[static_cast<std::size_t>(state)].path; }
 };
 

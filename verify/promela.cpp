@@ -97,7 +97,7 @@ void Writer::set_macros() {
     const ChartFacts facts(g);
     o << "#define HOMING(x) "
       << set_macro(g, [&](const StateInfo& s) { return facts.heads_home[static_cast<std::size_t>(g.find_state(s.path))]; }) << "\n";
-    o << "#define BATTERY_LOW(x) " << set_macro(g, [](const StateInfo& s) { return s.mission == Mission::BatteryLow; }) << "\n";
+    o << "#define BATTERY_LOW(x) " << set_macro(g, [](const StateInfo& s) { return s.advanced == AdvancedBehavior::BatteryLow; }) << "\n";
     std::string progress;
     for (std::size_t r = 0; r < g.rows.size(); ++r)
         if (facts.progress[r]) add_or(progress, "x == " + num(static_cast<int>(r)));

@@ -1,6 +1,7 @@
 // forager: check and draw the stuff-collecting robot's statechart, simulate its
 // missions in the Box2D arena (one, or a sweep of seeds) and report them.
 // Exit codes: 0 ok, 1 a finding, 2 usage or input error.
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -8,6 +9,9 @@
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
+    // Over a file-size limit a write must fail (EFBIG) and say which file, not
+    // kill the process and leave FILE.tmp behind.
+    std::signal(SIGXFSZ, SIG_IGN);
     CLI::App app{"forager: the stuff-collecting robot's behavior-based design, made checkable"};
     app.require_subcommand(1);
     app.fallthrough(false);

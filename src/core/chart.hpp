@@ -27,7 +27,7 @@ struct StateInfo {
     std::vector<int> children; // composite: child index by MSM state id
     std::vector<int> rows;     // composite: its table, as indices into ChartGraph::rows
     Phase phase = Phase::Wander;              // leaf: what it does
-    Mission mission = Mission::Search;        // the advanced behavior it belongs to
+    AdvancedBehavior advanced = AdvancedBehavior::Search; // the advanced behavior (Table 1) it belongs to
     bool heads_home = false;                  // a way home (Scan for Hive): Return
     bool delivers = false;                    // leaf: the release at the hive (not a gripper opened elsewhere)
 };

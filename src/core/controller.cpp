@@ -24,7 +24,7 @@ std::string Controller::last_negotiator() const {
     return chart_->graph().rows[static_cast<std::size_t>(last_row_)].negotiator;
 }
 
-const char* Controller::behavior() const { return behaviors_.behavior(leaf().mission, leaf().phase); }
+const char* Controller::behavior() const { return behaviors_.behavior(leaf().advanced, leaf().phase); }
 
 MotorCommand Controller::tick(const Readings& r, double now_s) {
     if (auto bad = invalid_reading(r)) throw std::invalid_argument(*bad);
@@ -47,9 +47,9 @@ MotorCommand Controller::tick(const Readings& r, double now_s) {
         // A rest that ends starts the next five minutes of work.
         if (was_resting && leaf().phase != Phase::Rest) work_start_s_ = now_s;
         phase_start_s_ = now_s; // every transition (re-)enters a leaf
-        behaviors_.enter(leaf().mission, leaf().phase, predicates_);
+        behaviors_.enter(leaf().advanced, leaf().phase, predicates_);
     }
-    return behaviors_.act(leaf().mission, leaf().phase, r, now_s, params_);
+    return behaviors_.act(leaf().advanced, leaf().phase, r, now_s, params_);
 }
 
 } // namespace forager

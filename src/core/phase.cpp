@@ -36,13 +36,13 @@ bool wheels_turn(Phase p) {
     return false;
 }
 
-const char* mission_name(Mission m) {
+const char* advanced_name(AdvancedBehavior m) {
     switch (m) {
-    case Mission::Search: return "Search";
-    case Mission::CollectObject: return "Collect Object";
-    case Mission::ReturnToHive: return "Return to Hive";
-    case Mission::BatteryLow: return "Battery Low";
-    case Mission::ExitHome: return "Exit Home";
+    case AdvancedBehavior::Search: return "Search";
+    case AdvancedBehavior::CollectObject: return "Collect Object";
+    case AdvancedBehavior::ReturnToHive: return "Return to Hive";
+    case AdvancedBehavior::BatteryLow: return "Battery Low";
+    case AdvancedBehavior::ExitHome: return "Exit Home";
     }
     return "?";
 }

@@ -16,21 +16,28 @@ enum class Phase : std::uint8_t {
     FollowOut,  // leaving home along the line, line on the left, for exit_follow_s (the paper's first exit)
     Release,    // open the gripper for grip_s
     Rest,       // motors off for rest_s
-    Stopped,    // motors off for good (battery low, at home)
+    Stopped,    // motors off for good (battery low, at home); keep it last (kAllPhases)
 };
 
 // Every phase, in enum order: for tables that list them all.
 inline constexpr Phase kAllPhases[] = {Phase::Wander,   Phase::Backoff,    Phase::Turn,  Phase::Grasp,
                                        Phase::Straight, Phase::EdgeFollow, Phase::Align, Phase::FollowOut,
                                        Phase::Release,  Phase::Rest,       Phase::Stopped};
+constexpr bool lists_every_phase_in_order() {
+    int i = 0;
+    for (const Phase p : kAllPhases)
+        if (static_cast<int>(p) != i++) return false;
+    return i == static_cast<int>(Phase::Stopped) + 1;
+}
+static_assert(lists_every_phase_in_order(), "kAllPhases must list every Phase, in enum order");
 
 // The four advanced behaviors of Table 1, plus the paper's strategy for
 // getting out of the home area (section 4: back off, then turn).
-enum class Mission : std::uint8_t { Search, CollectObject, ReturnToHive, BatteryLow, ExitHome };
+enum class AdvancedBehavior : std::uint8_t { Search, CollectObject, ReturnToHive, BatteryLow, ExitHome };
 
 const char* phase_name(Phase p);
 // Whether the wheels turn in this phase (Grasp, Release, Rest, Stopped hold them).
 bool wheels_turn(Phase p);
-const char* mission_name(Mission m);
+const char* advanced_name(AdvancedBehavior m);
 
 } // namespace forager

@@ -69,6 +69,9 @@ void install_safety() {
     if (::sigaction(SIGHUP, nullptr, &hup) == 0 && hup.sa_handler != SIG_IGN) handle(SIGHUP, on_stop_signal);
     for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) handle(sig, on_crash);
     std::signal(SIGPIPE, SIG_IGN);
+    // Over a file-size limit the trace write fails (EFBIG): the run ends as on
+    // any trace error, motors stopped, instead of being killed by SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
 }
 
 int stop_signal() { return g_stop_signal; }

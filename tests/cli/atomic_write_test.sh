@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# "Written whole or not at all" (src/cli/atomic_file.hpp) over a file that is
+# "Written whole or not at all" (src/core/atomic_file.hpp) over a file that is
 # already there: every command that writes a file is run where no write can
 # succeed (ulimit -f 0: a file may be created but not grow), over an old file
 # of that name. The old content must stay, no temporary may be left, and the
@@ -44,6 +44,16 @@ full() {
 }
 
 w=$tmp/w
+# As a user meets the limit, SIGXFSZ left at its default: forager must still
+# fail with its message and clean up, not be killed by the signal.
+mkdir -p "$w"
+printf '%s\n' "$old" >"$w/u.dot"
+rc=0
+err=$( (ulimit -f 0; exec "$forager" dot --chart paper -o "$w/u.dot" 2>&1 >/dev/null) ) || rc=$?
+[ "$rc" -eq 2 ] || fail "under ulimit -f 0 with SIGXFSZ at its default, forager dot exited $rc, want 2 ($err)"
+[ "$err" = "forager: error: cannot write '$w/u.dot': File too large" ] || fail "unexpected message: $err"
+[ "$(cat "$w/u.dot")" = "$old" ] && [ ! -e "$w/u.dot.tmp" ] || fail "forager dot under the limit left $(ls -A "$w")"
+
 full "$w/p.dot" -- dot --chart paper -o "$w/p.dot"
 full "$w/c.json" -- check --chart fixed --json "$w/c.json"
 full "$w/c.pml" -- check --chart fixed --promela "$w/c.pml"
@@ -60,12 +70,4 @@ full "$w/r.html" -- replay "$tmp/in.csv" --html "$w/r.html"
 full "$w/s.md" -- report "$tmp/in.jsonl" --md "$w/s.md"
 full "$w/s.svg" -- report "$tmp/in.jsonl" --svg "$w/s.svg"
 
-# Without SIGXFSZ ignored the kernel kills forager at its first write (exit
-# 128 + 25): the old file still stands, as rename never ran. (Its empty
-# temporary stays behind: only forager ignoring SIGXFSZ itself could remove it.)
-printf '%s\n' "$old" >"$w/k.dot"
-rc=0
-{ (ulimit -f 0; exec "$forager" dot --chart paper -o "$w/k.dot"); } 2>/dev/null || rc=$?
-[ "$rc" -eq $((128 + $(kill -l XFSZ))) ] || fail "dot -o under ulimit -f 0 exited $rc, want death by SIGXFSZ"
-[ "$(cat "$w/k.dot")" = "$old" ] || fail "killed by SIGXFSZ, dot -o lost the old file"
 echo "ok: a failed write over an existing file keeps it, leaves no temporary and exits 2"

@@ -11,6 +11,7 @@ cd "$root"
 # folder        what its files may include (by the include's first component)
 rules='
 src/core        core
+src/options     core options
 statecharts     core statecharts
 verify          core verify
 sim             core statecharts sim
@@ -39,7 +40,7 @@ while read -r folder allowed; do
     [ "$first" != "$target" ] || continue # a file beside this one, or a library's
     [ -n "${home[$first]:-}" ] || continue # a third-party header (boost/..., box2d/...)
     if [[ " $allowed " != *" $first "* ]]; then
-      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < statecharts < verify | sim < cli | ev3 | bench (docs/architecture.md)"
+      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts < verify | sim < cli | ev3 | bench (docs/architecture.md)"
       broken=1
     fi
   done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include' --include='*.hpp' --include='*.cpp' --include='*.h' "$folder" || true)

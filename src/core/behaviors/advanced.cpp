@@ -72,7 +72,7 @@ const char* BatteryLow::behavior(Phase phase) const {
     return phase == Phase::Stopped ? "Battery Low" : way_home.behavior(phase);
 }
 
-MotorCommand ExitHome::act(Phase phase, const Readings& r, const Params& params) const {
+MotorCommand LeaveHome::act(Phase phase, const Readings& r, const Params& params) const {
     if (phase == Phase::FollowOut) return general::edge_following_line_left(r.floor_light, params);
     if (phase == Phase::Turn && !params.exit_turn_random) return basic::turn_right(params.turn_power);
     return backoff_and_turn.act(phase, params);
@@ -86,38 +86,38 @@ Behaviors Behaviors::seeded(std::uint64_t seed) {
     b.collect.avoid_obstacle.rng = Rng::seeded(seed, 4);
     b.return_to_hive.avoid_obstacle.rng = Rng::seeded(seed, 5);
     b.battery_low.way_home.avoid_obstacle.rng = Rng::seeded(seed, 6);
-    b.exit_home.backoff_and_turn.rng = Rng::seeded(seed, 7);
+    b.leave_home.backoff_and_turn.rng = Rng::seeded(seed, 7);
     return b;
 }
 
-void Behaviors::enter(Mission m, Phase phase, Predicates p) {
+void Behaviors::enter(AdvancedBehavior m, Phase phase, Predicates p) {
     switch (m) {
-    case Mission::Search: search.enter(phase, p); break;
-    case Mission::CollectObject: collect.enter(phase, p); break;
-    case Mission::ReturnToHive: return_to_hive.enter(phase, p); break;
-    case Mission::BatteryLow: battery_low.enter(phase, p); break;
-    case Mission::ExitHome: exit_home.enter(phase, p); break;
+    case AdvancedBehavior::Search: search.enter(phase, p); break;
+    case AdvancedBehavior::CollectObject: collect.enter(phase, p); break;
+    case AdvancedBehavior::ReturnToHive: return_to_hive.enter(phase, p); break;
+    case AdvancedBehavior::BatteryLow: battery_low.enter(phase, p); break;
+    case AdvancedBehavior::ExitHome: leave_home.enter(phase, p); break;
     }
 }
 
-MotorCommand Behaviors::act(Mission m, Phase phase, const Readings& r, double now_s, const Params& params) {
+MotorCommand Behaviors::act(AdvancedBehavior m, Phase phase, const Readings& r, double now_s, const Params& params) {
     switch (m) {
-    case Mission::Search: return search.act(phase, now_s, params);
-    case Mission::CollectObject: return collect.act(phase, r, params);
-    case Mission::ReturnToHive: return return_to_hive.act(phase, r, params);
-    case Mission::BatteryLow: return battery_low.act(phase, r, params);
-    case Mission::ExitHome: return exit_home.act(phase, r, params);
+    case AdvancedBehavior::Search: return search.act(phase, now_s, params);
+    case AdvancedBehavior::CollectObject: return collect.act(phase, r, params);
+    case AdvancedBehavior::ReturnToHive: return return_to_hive.act(phase, r, params);
+    case AdvancedBehavior::BatteryLow: return battery_low.act(phase, r, params);
+    case AdvancedBehavior::ExitHome: return leave_home.act(phase, r, params);
     }
     return general::rest();
 }
 
-const char* Behaviors::behavior(Mission m, Phase phase) const {
+const char* Behaviors::behavior(AdvancedBehavior m, Phase phase) const {
     switch (m) {
-    case Mission::Search: return search.behavior(phase);
-    case Mission::CollectObject: return collect.behavior(phase);
-    case Mission::ReturnToHive: return return_to_hive.behavior(phase);
-    case Mission::BatteryLow: return battery_low.behavior(phase);
-    case Mission::ExitHome: return exit_home.behavior(phase);
+    case AdvancedBehavior::Search: return search.behavior(phase);
+    case AdvancedBehavior::CollectObject: return collect.behavior(phase);
+    case AdvancedBehavior::ReturnToHive: return return_to_hive.behavior(phase);
+    case AdvancedBehavior::BatteryLow: return battery_low.behavior(phase);
+    case AdvancedBehavior::ExitHome: return leave_home.behavior(phase);
     }
     return "?";
 }

@@ -48,7 +48,7 @@ struct BatteryLow {
 // default: met at any steep angle, the 2 cm line is crossed and followed on its
 // outer edge, line on the robot's right, so the area lies to its right
 // (docs/simulator.md). Params::exit_turn_random draws the side as Avoid does.
-struct ExitHome {
+struct LeaveHome {
     general::Avoid backoff_and_turn;
     void enter(Phase phase, Predicates /*p*/) {
         if (phase == Phase::Turn) backoff_and_turn.begin_turn();
@@ -61,18 +61,18 @@ struct ExitHome {
     }
 };
 
-// All advanced behaviors with their own state; the chart's mission picks one.
+// All advanced behaviors with their own state; the chart's state names one.
 struct Behaviors {
     Search search;
     CollectObject collect;
     ReturnToHive return_to_hive;
     BatteryLow battery_low;
-    ExitHome exit_home;
+    LeaveHome leave_home;
 
     static Behaviors seeded(std::uint64_t seed);
-    void enter(Mission m, Phase phase, Predicates p);
-    MotorCommand act(Mission m, Phase phase, const Readings& r, double now_s, const Params& params);
-    const char* behavior(Mission m, Phase phase) const;
+    void enter(AdvancedBehavior m, Phase phase, Predicates p);
+    MotorCommand act(AdvancedBehavior m, Phase phase, const Readings& r, double now_s, const Params& params);
+    const char* behavior(AdvancedBehavior m, Phase phase) const;
 };
 
 } // namespace forager::advanced
