@@ -7,10 +7,12 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
+# Every tool a test runs is here or in a minimal Debian 12 (universal-ctags:
+# style.function_length; file: ev3.package; clang: the fuzz build).
 packages=(
   cmake ninja-build g++ git
   libboost-dev libbox2d-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev
-  graphviz spin universal-ctags
+  graphviz spin universal-ctags file
   crossbuild-essential-armel qemu-user
   clang libclang-rt-14-dev
   chromium
