@@ -8,7 +8,7 @@ add_library(forager_scenario STATIC
   arena.cpp
   scenario.cpp)
 target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-# Header-only use of core (Params, Rng); the link puts core/ on the include path.
+# Header-only use of core (Params, Rng); the link puts src/ on the include path.
 target_link_libraries(forager_scenario PUBLIC forager_core PRIVATE tomlplusplus::tomlplusplus forager_warnings)
 
 add_library(forager_sim STATIC

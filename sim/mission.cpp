@@ -78,6 +78,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
         for (const auto& part : parts) over = part->on_step(step, res) || over;
     }
     for (const auto& part : parts) part->on_end(res);
+    finish_recording(res, opt.record_every_s);
     res.sim_s = t;
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return res;

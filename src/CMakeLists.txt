@@ -1,6 +1,7 @@
 # The controller core: readings, predicates, behaviors, the chart interface
 # (core/chart.hpp, implemented by statecharts/) and the controller. The lowest
-# layer: it exports src/ alone, so it cannot include statecharts/, verify/ or sim/.
+# layer: it exports src/ alone, so it cannot include statecharts/, verify/ or sim/
+# (nor, by tests/layers, src/options, src/cli or src/ev3, which share that root).
 add_library(forager_core STATIC
   core/readings.cpp
   core/phase.cpp

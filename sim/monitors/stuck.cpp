@@ -40,7 +40,7 @@ std::optional<double> TurnBacks::tick(Phase phase, int held, Vec at, double t, d
 void StuckMonitor::on_tick(const Tick& tick, MissionResult& res) {
     const Phase phase = tick.controller.clocks().phase;
     const Vec at{tick.pose.x, tick.pose.y};
-    const auto loop = turn_backs_.tick(phase, tick.world.held_object(), at, tick.t, opt_.turn_back_radius, opt_.stuck_radius);
+    const auto loop = turn_backs_.tick(phase, tick.world.held_object(), at, tick.t, turn_back_radius_, radius_);
     if (loop && !reported_) {
         char why[96];
         std::snprintf(why, sizeof why, "turned back again where this return was turned back at %.1f s", *loop);
@@ -55,14 +55,14 @@ void StuckMonitor::check_confined(const Tick& tick, MissionResult& res) {
     const double t = tick.t;
     next_sample_ = t + 1.0;
     recent_.push_back({t, {tick.pose.x, tick.pose.y}});
-    while (recent_.front().first < t - opt_.stuck_window_s) recent_.pop_front();
-    const bool long_enough = t - deliveries_.last_delivery_s() >= opt_.stuck_window_s &&
-                             recent_.front().first <= t - opt_.stuck_window_s + 1;
-    const Confinement shape = long_enough ? confinement(recent_, arena_, opt_.stuck_radius) : Confinement::None;
+    while (recent_.front().first < t - window_s_) recent_.pop_front();
+    const bool long_enough = t - deliveries_.last_delivery_s() >= window_s_ &&
+                             recent_.front().first <= t - window_s_ + 1;
+    const Confinement shape = long_enough ? confinement(recent_, arena_, radius_) : Confinement::None;
     if (shape == Confinement::None) return;
     char why[96];
     if (shape == Confinement::InPlace)
-        std::snprintf(why, sizeof why, "within %.0f cm of one place since %.1f s", opt_.stuck_radius * 10, recent_.front().first);
+        std::snprintf(why, sizeof why, "within %.0f cm of one place since %.1f s", radius_ * 10, recent_.front().first);
     else
         std::snprintf(why, sizeof why, "never out of the home area since %.1f s", recent_.front().first);
     report(res, t, tick.pose, why);

@@ -40,14 +40,17 @@ struct TurnBacks {
 class StuckMonitor : public Monitor {
 public:
     StuckMonitor(const Arena& arena, const MissionOptions& opt, const Deliveries& deliveries)
-        : Monitor("stuck"), arena_(arena), opt_(opt), deliveries_(deliveries) {}
+        : Monitor("stuck"), arena_(arena), window_s_(opt.stuck_window_s), radius_(opt.stuck_radius),
+          turn_back_radius_(opt.turn_back_radius), deliveries_(deliveries) {}
     void on_tick(const Tick& tick, MissionResult& res) override;
 
 private:
     void check_confined(const Tick& tick, MissionResult& res);
 
     const Arena& arena_;
-    const MissionOptions& opt_;             // window, radii
+    double window_s_;                       // MissionOptions::stuck_window_s
+    double radius_;                         // MissionOptions::stuck_radius (dm)
+    double turn_back_radius_;               // MissionOptions::turn_back_radius (dm)
     const Deliveries& deliveries_;          // when the last delivery was
     std::deque<std::pair<double, Vec>> recent_; // (t, position) while not resting, once a second
     double next_sample_ = 0;                // when the next position sample is due

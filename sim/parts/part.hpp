@@ -39,8 +39,8 @@ public:
 };
 
 // A mission property watched over the whole run (escaped, stuck, ...): it
-// sees every tick or step and reports each violation as a Failure of its kind,
-// with when, where and why.
+// sees every tick or step and reports a violation as a Failure of its kind,
+// with when, where and why (each monitor says whether once or every time).
 class Monitor : public MissionPart {
 public:
     explicit Monitor(const char* kind) : kind_(kind) {}

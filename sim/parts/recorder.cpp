@@ -33,9 +33,9 @@ void Recorder::on_tick(const Tick& tick, MissionResult& res) {
     }
 }
 
-void Recorder::on_end(MissionResult& res) {
+void finish_recording(MissionResult& res, double every_s) {
     for (const auto& f : res.failures) res.recording.events.push_back({f.t, f.x, f.y, f.kind});
-    if (every_s_ <= 0) res.recording = Recording{};
+    if (every_s <= 0) res.recording = Recording{};
 }
 
 } // namespace forager::sim

@@ -15,11 +15,11 @@ void TraceWriter::on_tick(const Tick& tick, MissionResult&) {
     const Pose& p = tick.pose;
     write_trace_row(file_.out(), {tick.t, TracePose{p.x, p.y, p.heading}, tick.readings, tick.controller.predicates(),
                                   tick.controller.state_path(), tick.command});
+    file_.check(); // now, while errno still tells why
 }
 
 void TraceWriter::on_end(MissionResult&) {
     if (!file_.is_open()) return;
-    file_.check();
     file_.commit();
 }
 

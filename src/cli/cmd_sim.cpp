@@ -48,7 +48,9 @@ Run add_sim(CLI::App& app) {
         if (o->wander) sc.params.wander = *o->wander;
         if (o->exit) sc.params.exit_home = *o->exit;
         if (!o->svg.empty() || !o->html.empty()) o->mission.record_every_s = 0.1;
-        // Every output is checked before the mission writes its trace: all or nothing.
+        // Every output is checked writable before the mission runs, so a bad path
+        // fails before any file is written (the trace is renamed into place as the
+        // mission ends, before the pictures and the report are written).
         for (const std::string* out : {&o->mission.trace_csv, &o->svg, &o->html, &o->json})
             if (!out->empty()) check_writable(*out);
         sim::MissionResult r = sim::run_mission(sc.arena, sc.params, sc.robot, o->mission);

@@ -15,6 +15,7 @@ AtomicFile::AtomicFile(std::string path, std::string what) : path_(std::move(pat
 }
 
 AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
+    if (this == &other) return *this;
     discard();
     path_ = std::exchange(other.path_, std::string());
     what_ = std::move(other.what_);
@@ -27,6 +28,7 @@ void AtomicFile::check() {
 }
 
 void AtomicFile::commit() {
+    if (!is_open()) throw std::logic_error("AtomicFile::commit: no file open (committed or discarded already)");
     errno = 0;
     out_.close();
     if (!out_ || std::rename((path_ + ".tmp").c_str(), path_.c_str()) != 0) fail();

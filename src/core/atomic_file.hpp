@@ -23,9 +23,11 @@ public:
 
     bool is_open() const { return !path_.empty(); }
     std::ostream& out() { return out_; }
-    // Throws (and discards the temporary) if a write to out() has failed.
+    // Throws (and discards the temporary) if a write to out() has failed. Call
+    // it right after the write: the message's reason is errno's.
     void check();
-    // Closes FILE.tmp and renames it to FILE. Throws, discarding FILE.tmp.
+    // Closes FILE.tmp and renames it to FILE. Throws, discarding FILE.tmp
+    // (std::logic_error if no file is open).
     void commit();
     // Removes FILE.tmp; never throws.
     void discard() noexcept;

@@ -164,7 +164,7 @@ Outcome run(Setup& s, const Args& a) {
                     a.loop.rate_hz, s.brick.left.dev.port.c_str(), s.brick.right.dev.port.c_str(),
                     s.brick.gripper.dev.port.c_str());
         std::fflush(stdout);
-        const LoopEnd end = run_loop(s.brick, controller, s.trace.path.empty() ? nullptr : &s.trace, a.loop, out.stats);
+        const LoopEnd end = run_loop(s.brick, controller, s.trace.active() ? &s.trace : nullptr, a.loop, out.stats);
         out.ended = end == LoopEnd::duration ? "duration reached" : std::string("stopped by ") + signal_name(stop_signal());
     } catch (const SetupError& e) {
         out.error = e.what();
@@ -186,7 +186,7 @@ int finish(Setup& s, const Outcome& out, const LoopOptions& loop) {
     if (!out.error.empty()) std::cerr << "forager-ev3: error: " << out.error << "\n";
     for (const std::string& f : unstopped) std::cerr << "forager-ev3: could not stop " << f << "\n";
     if (rc == 2) discard_trace(s.trace); // set-up failed: no run, no trace
-    if (!s.trace.path.empty()) {
+    if (s.trace.active()) {
         try {
             finish_trace(s.trace);
         } catch (const std::exception& e) {

@@ -4,7 +4,6 @@ namespace forager::ev3 {
 
 void open_trace(TraceFile& t, const std::string& path) {
     t.file = AtomicFile(path, "trace");
-    t.path = path;
     t.file.out() << trace_csv_header();
     t.file.check();
 }
@@ -14,14 +13,8 @@ void append_trace(TraceFile& t, const TraceRow& row) {
     t.file.check();
 }
 
-void finish_trace(TraceFile& t) {
-    t.path.clear();
-    t.file.commit();
-}
+void finish_trace(TraceFile& t) { t.file.commit(); }
 
-void discard_trace(TraceFile& t) noexcept {
-    t.path.clear();
-    t.file.discard();
-}
+void discard_trace(TraceFile& t) noexcept { t.file.discard(); }
 
 } // namespace forager::ev3

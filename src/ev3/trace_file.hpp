@@ -11,13 +11,14 @@
 namespace forager::ev3 {
 
 struct TraceFile {
-    std::string path; // FILE; empty: no trace (or no longer one)
-    AtomicFile file;  // FILE.tmp until finish_trace
+    AtomicFile file; // FILE.tmp until finish_trace; not open without a trace, or once it failed
+    bool active() const { return file.is_open(); }
 };
 
 // Creates FILE.tmp with the header. Throws std::runtime_error naming FILE.
 void open_trace(TraceFile& t, const std::string& path);
-// Throws std::runtime_error naming FILE if the row cannot be written.
+// Throws std::runtime_error naming FILE if the row cannot be written (and
+// removes FILE.tmp: the trace is no longer active).
 void append_trace(TraceFile& t, const TraceRow& row);
 // Closes FILE.tmp and renames it to FILE. Throws std::runtime_error naming
 // FILE (and removes FILE.tmp) if that fails.

@@ -3,6 +3,9 @@
 // readings, motor writes, stopping, the trace file and the run loop.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -377,6 +380,35 @@ TEST_F(Ev3Tree, TraceIsRenamedWholeOrRemoved) {
     discard_trace(gone);
     EXPECT_FALSE(fs::exists(path + "2.tmp"));
     EXPECT_FALSE(fs::exists(path + "2"));
+}
+
+TEST_F(Ev3Tree, ARowThatCannotBeWrittenEndsTheTrace) {
+    // Under a file-size limit (SIGXFSZ ignored, as forager-ev3 does) a row fails
+    // once the stream flushes: the temporary goes and the trace is no longer
+    // active, so the end of the run has nothing left to finish or report.
+    const std::string path = (root / "full.csv").string();
+    TraceFile t;
+    open_trace(t, path);
+    rlimit before{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
+    const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit tiny = before;
+    tiny.rlim_cur = 64;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &tiny), 0);
+    std::string error;
+    for (int i = 0; i < 100000 && error.empty(); ++i) {
+        try {
+            append_trace(t, {0.02 * i, std::nullopt, Readings{}, Predicates{}, "Search/Wander", {30, 40, 0}});
+        } catch (const std::runtime_error& e) {
+            error = e.what();
+        }
+    }
+    setrlimit(RLIMIT_FSIZE, &before);
+    std::signal(SIGXFSZ, previous);
+    EXPECT_EQ(error, "cannot write trace '" + path + "': File too large");
+    EXPECT_FALSE(t.active());
+    EXPECT_FALSE(fs::exists(path + ".tmp"));
+    EXPECT_FALSE(fs::exists(path));
 }
 
 TEST_F(Ev3Tree, LoopTicksAtItsRateAndTracesEveryTick) {

@@ -4,7 +4,8 @@
 #   traces and reports of `forager sim` for seeds 1-20 of both charts, the
 #   check reports (JSON and text) of both charts with both exits, their Promela
 #   models and DOT drawings, `forager sweep --seeds 1-50` lines without wall
-#   times, and the seed-1 SVG and replay page.
+#   times, the seed-1 SVG and replay page, and seeds 1-3 with every fault and
+#   with the edge-follow exit.
 #   tests/identical/outputs.sh BIN OUT
 set -euo pipefail
 bin=$1
@@ -36,6 +37,16 @@ for chart in paper fixed; do
   rm "$out/sweep-$chart.raw.jsonl"
 done
 "$bin" sim --seed 1 --svg "$out/seed1.svg" --html "$out/seed1.html" >/dev/null
+# Fault injection and the paper's first exit, a few seeds each: the parts of the
+# mission loop that default missions do not exercise.
+for seed in 1 2 3; do
+  "$bin" sim --chart fixed --seed "$seed" --noise 2 --drop 0.1 --touch-stuck 10-20 --imbalance 0.1 --battery 7100 \
+    --trace "$out/sim-faults-$seed.csv" --json "$out/sim-faults-$seed.json" >"$out/sim-faults-$seed.txt"
+  for chart in paper fixed; do
+    "$bin" sim --chart "$chart" --seed "$seed" --exit-home edge-follow --trace "$out/sim-$chart-edge-$seed.csv" \
+      --json "$out/sim-$chart-edge-$seed.json" >"$out/sim-$chart-edge-$seed.txt"
+  done
+done
 # The sim reports print wall-clock speed too: keep only what the mission decides.
 for f in "$out"/sim-*.txt; do
   grep -vE 'wall|real time|x real' "$f" >"$f.tmp" || true

@@ -17,14 +17,23 @@ verify          core verify
 sim             core statecharts sim
 src/cli         core options statecharts verify sim cli
 src/ev3         core options statecharts ev3
-bench           core options statecharts verify sim ev3
-tests           core options statecharts verify sim cli ev3
+bench           core options statecharts verify sim ev3 bench
+tests           core options statecharts verify sim cli ev3 tests
 '
 # An include's first component -> the folder it lives in.
+# "src/..." is no layer: include by layer (core/..., cli/...), never by path.
 declare -A home=([core]=src/core [options]=src/options [statecharts]=statecharts [verify]=verify
-                 [sim]=sim [cli]=src/cli [ev3]=src/ev3)
+                 [sim]=sim [cli]=src/cli [ev3]=src/ev3 [bench]=bench [tests]=tests [src]=src)
 
 broken=0
+# Every source file belongs to a folder the rules name.
+folders=$(awk 'NF { print $1 }' <<<"$rules")
+while read -r file; do
+  owned=0
+  for f in $folders; do [[ $file == "$f"/* ]] && owned=1; done
+  [ "$owned" -eq 1 ] || { echo "$file: in no layer of the rules (add its folder to $0 and docs/architecture.md)"; broken=1; }
+done < <(find . -path ./build -prune -o -path ./.git -prune -o \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print | sed 's|^\./||' | LC_ALL=C sort)
+
 while read -r folder allowed; do
   [ -n "$folder" ] || continue
   [ -d "$folder" ] || { echo "layers: no folder '$folder' (fix the rules in $0)"; exit 2; }
