@@ -18,6 +18,8 @@ double line_distance(const Arena& a, Vec p) {
 
 bool inside(const Arena& a, Vec p, double margin) { return line_distance(a, p) <= -(a.line_width / 2 + margin); }
 
+bool in_home_area(const Arena& a, Vec p) { return std::hypot(p.x - a.hive.center.x, p.y - a.hive.center.y) < a.home_radius; }
+
 namespace {
 double uniform(Rng& r, double lo, double hi) {
     return lo + (hi - lo) * r.unit();

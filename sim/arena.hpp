@@ -63,4 +63,8 @@ double line_distance(const Arena& a, Vec p);
 // Whether p lies inside the search area, `margin` away from the line's inner edge.
 bool inside(const Arena& a, Vec p, double margin);
 
+// Whether p lies in the home area (within home_radius of the hive's centre):
+// where a release delivers and where the stuck monitor's "at home" shape is.
+bool in_home_area(const Arena& a, Vec p);
+
 } // namespace forager::sim

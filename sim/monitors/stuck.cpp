@@ -16,7 +16,7 @@ Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const 
     bool in_place = true, at_home = true;
     for (const auto& q : recent) {
         in_place = in_place && dist(q.second, recent.front().second) < radius;
-        at_home = at_home && dist(q.second, arena.hive.center) < arena.home_radius;
+        at_home = at_home && in_home_area(arena, q.second);
     }
     return in_place ? Confinement::InPlace : at_home ? Confinement::AtHome : Confinement::None;
 }

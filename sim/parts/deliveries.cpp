@@ -1,17 +1,10 @@
 #include "sim/parts/deliveries.hpp"
 
-#include <cmath>
-
 namespace forager::sim {
-namespace {
-bool in_home_area(Vec at, const Arena& arena) {
-    return std::hypot(at.x - arena.hive.center.x, at.y - arena.hive.center.y) < arena.home_radius;
-}
-} // namespace
 
 Deliveries::Deliveries(const Arena& arena, const World& world, MissionResult& res) : arena_(arena) {
     for (std::size_t i = 0; i < world.object_count(); ++i)
-        if (in_home_area(world.object(i), arena)) home_.insert(static_cast<int>(i));
+        if (in_home_area(arena, world.object(i))) home_.insert(static_cast<int>(i));
     at_home_before_ = home_.size();
     res.objects = static_cast<int>(world.object_count() - home_.size());
 }
@@ -22,7 +15,7 @@ bool Deliveries::on_step(const Step& step, MissionResult& res) {
     if (held < 0 && held_before_ >= 0) {
         res.recording.events.push_back({step.t, step.pose.x, step.pose.y, "release"});
         // A release inside the home area delivers (once per object); anywhere else it takes the object out.
-        if (in_home_area(step.world.object(static_cast<std::size_t>(held_before_)), arena_)) {
+        if (in_home_area(arena_, step.world.object(static_cast<std::size_t>(held_before_)))) {
             if (home_.insert(held_before_).second) {
                 res.collection_s.push_back(step.t - last_delivery_s_);
                 last_delivery_s_ = step.t;
