@@ -18,7 +18,8 @@ add_executable(forager_tests
   controller_test.cpp
   dot_test.cpp
   mutation_test.cpp
-  replay_test.cpp)
+  replay_test.cpp
+  abstract_run_test.cpp)
 target_link_libraries(forager_tests PRIVATE forager_mutants forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
 target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:forager>")
 add_dependencies(forager_tests forager)

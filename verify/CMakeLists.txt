@@ -7,6 +7,7 @@ add_library(forager_verify STATIC
   checks.cpp
   report.cpp
   invariants.cpp
+  abstract_run.cpp
   promela.cpp)
 target_include_directories(forager_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_verify PUBLIC forager_core nlohmann_json::nlohmann_json PRIVATE forager_warnings)
