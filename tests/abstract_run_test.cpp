@@ -227,3 +227,81 @@ TEST(AbstractRun, ABumpLoopThatTheCheckerDoesNotReportIsPhysical) {
         EXPECT_EQ(v.summary.rfind("the chart did what was checked", 0), 0u) << v.summary;
     }
 }
+
+namespace {
+// A chart written by hand, two leaves: Wander -> Release on `guard` (a release
+// anywhere: inv.release-at-hive breaks whenever it fires with the object seen),
+// Release -> Wander on grip_done.
+class TinyChart : public Chart {
+public:
+    TinyChart(bool (*guard)(Predicates), const std::string& text) : g_(std::make_shared<ChartGraph>()) {
+        g_->name = "tiny";
+        StateInfo root{"tiny", "", -1, 0, true, 1, {1, 2}, {0, 1}, Phase::Wander, AdvancedBehavior::Search, false, false};
+        StateInfo wander{"Wander", "Wander", 0, 1, false, -1, {}, {}, Phase::Wander, AdvancedBehavior::Search, false, false};
+        StateInfo release{"Release", "Release", 0, 1, false, -1, {}, {}, Phase::Release, AdvancedBehavior::ReturnToHive, false, true};
+        g_->states = {root, wander, release};
+        RowInfo out{0, 0, 1, 2, "", text, text, 0, guard};
+        RowInfo back{0, 1, 2, 1, "", "grip_done", "grip_done", bit(Pred::grip_done), [](Predicates p) { return p[Pred::grip_done]; }};
+        g_->rows = {out, back};
+    }
+    const ChartGraph& graph() const override { return *g_; }
+    std::unique_ptr<Chart> clone() const override { return std::make_unique<TinyChart>(*this); }
+    void copy_from(const Chart& other) override { leaf_ = static_cast<const TinyChart&>(other).leaf_; }
+    void restart() override { leaf_ = 1; }
+    int step(Predicates p) override {
+        for (std::size_t r = 0; r < g_->rows.size(); ++r)
+            if (g_->rows[r].source == leaf_ && g_->rows[r].eval(p)) {
+                leaf_ = g_->rows[r].target;
+                return static_cast<int>(r);
+            }
+        return -1;
+    }
+    ActivePath active() const override {
+        ActivePath a;
+        a.depth = 1;
+        a.state[0] = static_cast<std::int16_t>(leaf_);
+        return a;
+    }
+
+private:
+    std::shared_ptr<ChartGraph> g_;
+    int leaf_ = 1;
+};
+} // namespace
+
+TEST(AbstractRun, AnInvariantBrokenOnlyOffTheModelIsTheWorldsAssumption) {
+    // The release fires only on turn_done, a timer Wander never runs: no admissible run releases.
+    const TinyChart chart([](Predicates p) { return p[Pred::obj] && p[Pred::turn_done]; }, "obj && turn_done");
+    const verify::AbstractModel m(chart);
+    EXPECT_TRUE(result(m.report(), "inv.release-at-hive").holds());
+    const std::vector<Predicates> ticks = {Predicates{}, with({Pred::obj, Pred::turn_done}), Predicates{}};
+    const auto v = m.classify(ticks, 2, 5, "released-at-home");
+    EXPECT_EQ(v.cls, FailureClass::Assumption) << v.summary;
+    EXPECT_EQ(v.check, "timers-own-phase");
+    EXPECT_EQ(v.tick, 1);
+    EXPECT_NE(v.summary.find("the chart then broke inv.release-at-hive at tick 1"), std::string::npos) << v.summary;
+    EXPECT_TRUE(v.counterexample.steps.empty());
+}
+
+TEST(AbstractRun, AnInvariantBrokenOffTheModelAsTheCheckerSawItIsChartLogic) {
+    // The release fires on obj alone: the checker finds it; a run that also
+    // sets a stray timer breaks the same invariant by the same row.
+    const TinyChart chart([](Predicates p) { return p[Pred::obj]; }, "obj");
+    const verify::AbstractModel m(chart);
+    const auto& finding = result(m.report(), "inv.release-at-hive").findings.at(0);
+    const auto on = m.classify({Predicates{}, with({Pred::obj})}, 1, 5, "released-at-home");
+    EXPECT_EQ(on.cls, FailureClass::ChartLogic) << on.summary;
+    EXPECT_EQ(on.check, "inv.release-at-hive");
+    ASSERT_EQ(on.counterexample.steps.size(), 2u); // the run's own path: a wait, then the release
+    const auto off = m.classify({Predicates{}, with({Pred::obj, Pred::turn_done})}, 1, 5, "released-at-home");
+    EXPECT_EQ(off.cls, FailureClass::ChartLogic) << off.summary;
+    EXPECT_EQ(off.check, "inv.release-at-hive");
+    EXPECT_TRUE(same(off.counterexample, finding.trace));
+    EXPECT_NE(off.summary.find("off the checker's model (the world broke timers-own-phase at tick 1"), std::string::npos)
+        << off.summary;
+    // On paper: an edge restarts the backoff whatever stray timer holds with it.
+    const auto& restart = result(model("paper").report(), "inv.no-backoff-restart-by-edge").findings.at(0);
+    const auto v = model("paper").classify({with({Pred::edge}), with({Pred::edge, Pred::rest_over})}, 1, 5, "inside");
+    EXPECT_EQ(v.cls, FailureClass::ChartLogic) << v.summary;
+    EXPECT_TRUE(same(v.counterexample, restart.trace));
+}

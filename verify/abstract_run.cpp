@@ -151,32 +151,61 @@ AbstractVerdict assumption_verdict(const std::vector<RunStep>& run, const RunSte
     return out;
 }
 
+// The report's finding of `check` for the same break as step s (check_invariants
+// keeps one per row that breaks it, or per state reached when no row fired).
+const Finding* reported_break(const Report& r, const std::string& check, const RunStep& s) {
+    for (const auto& c : r.checks) {
+        if (c.name != check) continue;
+        for (const auto& f : c.findings) {
+            const TraceStep& last = f.trace.steps.back();
+            if (last.row == s.row && (s.row >= 0 || last.leaf == s.to_leaf)) return &f;
+        }
+    }
+    return nullptr;
+}
+
+std::string steps_words(std::size_t n) { return std::to_string(n) + (n == 1 ? " step" : " steps"); }
+
+// Invariant `name` broken by run[i]: chart-logic when the checker saw the same break
+// (on its graph: the BFS path to the step's node and its edge; off it: the report's
+// finding for the same row), else the world's broken assumption led the chart there.
+AbstractVerdict invariant_break(const AbstractModel& m, const std::vector<RunStep>& run, std::size_t i, const Invariant& inv) {
+    const RunStep& s = run[i];
+    const std::string words = std::string(inv.what) + ": " + step_words(m.facts(), s);
+    AbstractVerdict out;
+    out.cls = FailureClass::ChartLogic;
+    out.check = inv.name;
+    out.tick = static_cast<long>(i);
+    out.summary = "the chart broke " + out.check + " at tick " + std::to_string(i) + ", " + words;
+    if (s.on_model()) {
+        out.counterexample = checker_trace(m, s);
+        out.summary += "; the checker's counterexample reaches it in " + steps_words(out.counterexample.steps.size());
+        return out;
+    }
+    const RunStep* b = last_break(run, i);
+    if (!b) throw std::logic_error("abstract run: off the explored graph with every step admissible");
+    const std::string world = "the world broke " + b->broken.name + " at tick " + std::to_string(b - run.data()) + " (" +
+                              b->broken.what + ")";
+    if (const Finding* f = reported_break(m.report(), inv.name, s)) {
+        out.counterexample = f->trace;
+        out.summary += "; off the checker's model (" + world + "), but the checker's finding for the same row shows it in " +
+                       steps_words(f->trace.steps.size());
+        return out;
+    }
+    return assumption_verdict(run, *b, "; off the checker's model, the chart then broke " + std::string(inv.name) + " at tick " +
+                                           std::to_string(i) + " (" + words + "), which no admissible run does");
+}
+
 // Phase (a): an invariant that explains the property, broken within the window (the latest).
 bool invariant_verdict(const AbstractModel& m, const std::vector<RunStep>& run, Window w, const std::string& property,
                        AbstractVerdict& out) {
     const auto& list = invariants();
-    for (std::size_t i = w.hi + 1; i-- > w.lo;) {
-        const RunStep& s = run[i];
-        for (std::size_t k = 0; k < list.size(); ++k) {
-            if (!(s.invariants >> k & 1u) || !explains(property, list[k].name)) continue;
-            const std::string words = std::string(list[k].what) + ": " + step_words(m.facts(), s);
-            if (!s.on_model()) {
-                const RunStep* b = last_break(run, i);
-                if (!b) throw std::logic_error("abstract run: off the explored graph with every step admissible");
-                out = assumption_verdict(run, *b, "; off the checker's model, the chart then broke " + std::string(list[k].name) +
-                                                       " at tick " + std::to_string(i) + " (" + words + ")");
+    for (std::size_t i = w.hi + 1; i-- > w.lo;)
+        for (std::size_t k = 0; k < list.size(); ++k)
+            if ((run[i].invariants >> k & 1u) && explains(property, list[k].name)) {
+                out = invariant_break(m, run, i, list[k]);
                 return true;
             }
-            out.cls = FailureClass::ChartLogic;
-            out.check = list[k].name;
-            out.tick = static_cast<long>(i);
-            out.counterexample = checker_trace(m, s);
-            out.summary = "the chart broke " + out.check + " at tick " + std::to_string(i) + ", " + words +
-                          "; the checker's counterexample reaches it in " + std::to_string(out.counterexample.steps.size()) +
-                          (out.counterexample.steps.size() == 1 ? " step" : " steps");
-            return true;
-        }
-    }
     return false;
 }
 
