@@ -6,7 +6,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # The arena and the scenario files, without Box2D: what the fuzzer needs.
 add_library(forager_scenario STATIC
   arena.cpp
-  scenario.cpp)
+  scenario.cpp
+  space.cpp)
 target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 # Header-only use of core (Params, Rng); the link puts src/ on the include path.
 target_link_libraries(forager_scenario PUBLIC forager_core PRIVATE tomlplusplus::tomlplusplus forager_warnings)

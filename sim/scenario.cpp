@@ -4,6 +4,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -13,19 +14,45 @@ namespace forager::sim {
 namespace {
 constexpr double kCm = 0.1; // decimetres per centimetre
 
+// How a parse reads besides building a Scenario: search spaces (sim/space.hpp)
+// check a space's ends without the checks of fit, and ask which keys exist.
+struct ReadMode {
+    bool values_only = false;                    // skip the checks of how values fit together
+    std::map<std::string, KeyInfo>* schema = nullptr; // when set: record every key read, with its default
+};
+
 // Reads one table strictly: every key must be claimed by a field; what is
 // left over is an unknown key, reported where it stands.
 class TableReader {
 public:
-    TableReader(const toml::table& t, const std::string& file, std::string where)
-        : t_(t), file_(file), where_(std::move(where)) {}
+    TableReader(const toml::table& t, const std::string& file, std::string where, const ReadMode& mode)
+        : t_(t), file_(file), where_(std::move(where)), mode_(mode) {}
+    // A table inside this one, read the same way; `nominals`: whether the default scenario has its values.
+    TableReader child(const toml::table& t, const std::string& where, bool nominals = true) const {
+        TableReader r(t, file_, where, mode_);
+        r.nominals_ = nominals;
+        return r;
+    }
 
     [[noreturn]] void fail(const toml::source_region& at, const std::string& msg) const {
         std::ostringstream o;
         o << file_ << ':' << at.begin.line << ':' << at.begin.column << ": " << msg;
         throw ScenarioError(o.str());
     }
-    [[noreturn]] void fail_here(const std::string& msg) const { fail(t_.source(), msg); }
+    // A check of how values fit together, reported at the table: skipped when only values are checked.
+    void fail_here(const std::string& msg) const {
+        if (!mode_.values_only) fail(t_.source(), msg);
+    }
+    bool values_only() const { return mode_.values_only; }
+
+    // Records `key` for the schema: its type and, when it lies in [lo, hi], its default.
+    void note(const std::string& key, KeyInfo::Type type, double value = 0, double lo = 1, double hi = 0) {
+        if (mode_.schema == nullptr) return;
+        KeyInfo& k = (*mode_.schema)[name(key)];
+        k.type = type;
+        k.has_default = nominals_ && value >= lo && value <= hi;
+        k.default_value = value;
+    }
 
     const toml::node* take(const std::string& key) {
         seen_.push_back(key);
@@ -35,6 +62,7 @@ public:
 
     // A number in [lo, hi] (integers are numbers too); NaN is out of every range.
     void number(const std::string& key, double& out, double lo, double hi, double scale = 1.0) {
+        note(key, KeyInfo::number, out / scale, lo, hi);
         const toml::node* n = take(key);
         if (n == nullptr) return;
         double v = 0;
@@ -52,7 +80,15 @@ public:
         }
         out = v * scale;
     }
+    void boolean(const std::string& key, bool& out) {
+        note(key, KeyInfo::other);
+        const toml::node* n = take(key);
+        if (n == nullptr) return;
+        if (!n->is_boolean()) fail(n->source(), name(key) + ": expected a boolean, found " + type_name(*n));
+        out = n->as_boolean()->get();
+    }
     void integer(const std::string& key, int& out, long long lo, long long hi) {
+        note(key, KeyInfo::integer, out, static_cast<double>(lo), static_cast<double>(hi));
         const toml::node* n = take(key);
         if (n == nullptr) return;
         const auto* i = n->as_integer();
@@ -63,6 +99,7 @@ public:
         out = static_cast<int>(i->get());
     }
     void seed(const std::string& key, std::uint64_t& out) {
+        note(key, KeyInfo::seed);
         const toml::node* n = take(key);
         if (n == nullptr) return;
         const auto* i = n->as_integer();
@@ -71,12 +108,14 @@ public:
         out = static_cast<std::uint64_t>(i->get());
     }
     const toml::table* table(const std::string& key) {
+        note(key, KeyInfo::other);
         const toml::node* n = take(key);
         if (n == nullptr) return nullptr;
         if (!n->is_table()) fail(n->source(), name(key) + ": expected a table, found " + type_name(*n));
         return n->as_table();
     }
     const toml::array* array_of_tables(const std::string& key) {
+        note(key, KeyInfo::other);
         const toml::node* n = take(key);
         if (n == nullptr) return nullptr;
         if (!n->is_array_of_tables()) fail(n->source(), name(key) + ": expected an array of tables ([[" + key + "]])");
@@ -107,6 +146,8 @@ private:
     const toml::table& t_;
     const std::string& file_;
     std::string where_;
+    const ReadMode& mode_;
+    bool nominals_ = true; // the default scenario has values for this table's keys
     std::vector<std::string> seen_;
 };
 
@@ -134,10 +175,7 @@ void read_controller(TableReader& r, Params& p) {
     r.integer("wander_max_power", p.wander_max_power, -100, 100);
     r.number("wander_period_s", p.wander_period_s, 0.001, kBig);
     r.number("exit_follow_s", p.exit_follow_s, 0, kBig);
-    if (const toml::node* n = r.take("exit_turn_random")) {
-        if (!n->is_boolean()) r.fail(n->source(), "controller.exit_turn_random: expected a boolean, found " + TableReader::type_name(*n));
-        p.exit_turn_random = n->as_boolean()->get();
-    }
+    r.boolean("exit_turn_random", p.exit_turn_random);
     r.no_others();
     if (p.wander_min_power > p.wander_max_power) r.fail_here("controller: wander_min_power is above wander_max_power");
     // the checker assumes hive implies near_hive
@@ -185,6 +223,9 @@ void read_arena(TableReader& r, Arena& a, RandomLayout& random) {
     r.number("outside_light", a.outside_light, 0, 100);
     r.integer("random_obstacles", random.obstacles, 0, 1000);
     r.integer("random_objects", random.objects, 0, 1000);
+    // -1 means "unless listed", and the default scenario lists none: it has one obstacle and nine objects.
+    r.note("random_obstacles", KeyInfo::integer, 1, 0, 1000);
+    r.note("random_objects", KeyInfo::integer, 9, 0, 1000);
     double size = random.obstacle_half * 2 / kCm;
     r.number("obstacle_size_cm", size, 1, 1000);
     random.obstacle_half = size * kCm / 2;
@@ -243,9 +284,10 @@ void place_random(TableReader& top, Arena& a, std::uint64_t seed, RandomLayout r
 }
 
 // A whole scenario file: seed and duration, each table, then the random layout around what is listed.
-Scenario parse_table(const toml::table& root, const std::string& file, const std::uint64_t* seed_override) {
+Scenario parse_table(const toml::table& root, const std::string& file, const std::uint64_t* seed_override,
+                     const ReadMode& mode) {
     Scenario sc;
-    TableReader top(root, file, "");
+    TableReader top(root, file, "", mode);
     std::uint64_t seed = 1;
     top.seed("seed", seed);
     if (seed_override != nullptr) seed = *seed_override;
@@ -255,35 +297,57 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
     Arena& a = sc.arena;
     RandomLayout random;
     if (const auto* t = top.table("arena")) {
-        TableReader r(*t, file, "arena");
+        TableReader r = top.child(*t, "arena");
         read_arena(r, a, random);
     }
     if (const auto* t = top.table("hive")) {
-        TableReader r(*t, file, "hive");
+        TableReader r = top.child(*t, "hive");
         read_hive(r, a);
     }
     if (const auto* t = top.table("robot")) {
-        TableReader r(*t, file, "robot");
+        TableReader r = top.child(*t, "robot");
         read_robot(r, sc.robot, a);
         if (!inside(a, a.robot_start, 0)) r.fail_here("robot: the start position is outside the area");
     }
     if (const auto* t = top.table("controller")) {
-        TableReader r(*t, file, "controller");
+        TableReader r = top.child(*t, "controller");
         read_controller(r, sc.params);
     }
+    // The default scenario lists no obstacle or object: their keys have no default.
     if (const auto* arr = top.array_of_tables("obstacle"))
         for (const auto& n : *arr) {
-            TableReader r(*n.as_table(), file, "obstacle");
+            TableReader r = top.child(*n.as_table(), "obstacle", false);
             a.obstacles.push_back(read_obstacle(r, a));
         }
     if (const auto* arr = top.array_of_tables("object"))
         for (const auto& n : *arr) {
-            TableReader r(*n.as_table(), file, "object");
+            TableReader r = top.child(*n.as_table(), "object", false);
             a.objects.push_back(read_object(r, a));
         }
     top.no_others();
-    place_random(top, a, seed, random);
+    if (!top.values_only()) place_random(top, a, seed, random);
     return sc;
+}
+
+toml::table parse_toml(std::string_view text, const std::string& name) {
+    try {
+        return toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream o;
+        o << name << ':' << e.source().begin.line << ':' << e.source().begin.column << ": " << e.description();
+        throw ScenarioError(o.str());
+    }
+}
+
+// Every key the reader knows, read from a file with every table (and one of each array) left empty.
+std::map<std::string, KeyInfo> read_schema() {
+    std::map<std::string, KeyInfo> schema;
+    ReadMode mode;
+    mode.values_only = true;
+    mode.schema = &schema;
+    const std::string all_tables = "[arena]\n[hive]\n[robot]\n[controller]\n[[obstacle]]\n[[object]]\n";
+    parse_table(parse_toml(all_tables, "(schema)"), "(schema)", nullptr, mode);
+    return schema;
 }
 } // namespace
 
@@ -295,15 +359,7 @@ Scenario default_scenario(std::uint64_t seed) {
 }
 
 Scenario parse_scenario(std::string_view text, const std::string& name, const std::uint64_t* seed_override) {
-    toml::table root;
-    try {
-        root = toml::parse(text, name);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream o;
-        o << name << ':' << e.source().begin.line << ':' << e.source().begin.column << ": " << e.description();
-        throw ScenarioError(o.str());
-    }
-    return parse_table(root, name, seed_override);
+    return parse_table(parse_toml(text, name), name, seed_override, ReadMode{});
 }
 
 Scenario load_scenario(const std::string& path, const std::uint64_t* seed_override) {
@@ -312,6 +368,18 @@ Scenario load_scenario(const std::string& path, const std::uint64_t* seed_overri
     std::ostringstream text;
     text << in.rdbuf();
     return parse_scenario(text.str(), path, seed_override);
+}
+
+void check_scenario_values(std::string_view text, const std::string& name) {
+    ReadMode mode;
+    mode.values_only = true;
+    parse_table(parse_toml(text, name), name, nullptr, mode);
+}
+
+KeyInfo scenario_key(const std::string& key) {
+    static const std::map<std::string, KeyInfo> schema = read_schema();
+    const auto it = schema.find(key);
+    return it == schema.end() ? KeyInfo{} : it->second;
 }
 
 } // namespace forager::sim

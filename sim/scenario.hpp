@@ -34,4 +34,20 @@ Scenario default_scenario(std::uint64_t seed);
 Scenario parse_scenario(std::string_view text, const std::string& name, const std::uint64_t* seed_override = nullptr);
 Scenario load_scenario(const std::string& path, const std::uint64_t* seed_override = nullptr);
 
+// Checks every key and value as parse_scenario does, but not how they fit
+// together (a start, object or obstacle outside the area, thresholds that
+// contradict each other, a random layout that does not fit): what a search
+// space's ends must pass (sim/space.hpp). Throws ScenarioError.
+void check_scenario_values(std::string_view text, const std::string& name);
+
+// What a scenario key takes, as the reader reads it: search spaces ask it
+// which keys a range may stand on and what shrinking moves toward.
+struct KeyInfo {
+    enum Type { unknown, number, integer, seed, other } type = unknown; // other: a string, boolean or table
+    bool has_default = false; // the default scenario gives it a value ...
+    double default_value = 0; // ... this one, in the file's units
+};
+// `key` is dotted, arrays of tables without an index: "arena.width_cm", "obstacle.x_cm".
+KeyInfo scenario_key(const std::string& key);
+
 } // namespace forager::sim

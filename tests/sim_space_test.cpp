@@ -1,0 +1,150 @@
+// Search spaces (sim/space.hpp): each error at its file:line:col, points made
+// by substitution parse to the world they say, and the shipped spaces load.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/scenario.hpp"
+#include "sim/space.hpp"
+
+using namespace forager::sim;
+
+namespace {
+// The one-line message of a space that must fail.
+std::string error_of(const std::string& text) {
+    try {
+        parse_space(text, "s.toml");
+    } catch (const ScenarioError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+Scenario at(const Space& s, const std::vector<double>& values, std::uint64_t seed = 1) {
+    return parse_scenario(scenario_text(s, values, seed), s.name);
+}
+} // namespace
+
+TEST(Space, MalformedRanges) {
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = []\n"), "s.toml:2:12: arena.width_cm: an empty range; a range is [min, max]");
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = [120]\n"), "s.toml:2:12: arena.width_cm: a range is [min, max], two numbers");
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = [1, 2, 3]\n"), "s.toml:2:12: arena.width_cm: a range is [min, max], two numbers");
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = [1, \"2\"]\n"), "s.toml:2:12: arena.width_cm: a range is [min, max], two numbers");
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = [240, 120]\n"), "s.toml:2:12: arena.width_cm: min 240 is above max 120");
+    EXPECT_EQ(error_of("[arena]\nwidth_cm = [nan, 120]\n"), "s.toml:2:12: arena.width_cm: a range's ends are finite numbers");
+    EXPECT_EQ(error_of("[arena\n").rfind("s.toml:1:7: ", 0), 0u) << error_of("[arena\n");
+}
+
+TEST(Space, RangesOnKeysThatTakeNoNumber) {
+    EXPECT_EQ(error_of("[controller]\n  exit_turn_random = [0, 1]\n"),
+              "s.toml:2:22: controller.exit_turn_random takes no number: it cannot be a range");
+    EXPECT_EQ(error_of("arena = [1, 2]\n"), "s.toml:1:9: arena takes no number: it cannot be a range");
+    EXPECT_EQ(error_of("seed = [1, 9]\n"), "s.toml:1:8: seed: the search sets the seed; it cannot be a range");
+    EXPECT_EQ(error_of("[arena]\nrandom_objects = [6, 8.5]\n"),
+              "s.toml:2:18: arena.random_objects takes an integer: 8.5 is not a whole number");
+}
+
+TEST(Space, UnknownKeysAndBoundsAreTheScenarioReadersAtTheRange) {
+    EXPECT_EQ(error_of("[arena]\nwidht_cm = [120, 240]\n"), "s.toml:2:1: unknown key 'arena.widht_cm'");
+    // The low end is out of bounds, then the high end: the error stands at the range's '['.
+    EXPECT_EQ(error_of("[arena]\nheight_cm = 90\nwidth_cm = [10, 240]  # too small\n"),
+              "s.toml:3:12: arena.width_cm = 10 is outside 20..100000");
+    EXPECT_EQ(error_of("[controller]\nturn_power = [50, 200]\n"), "s.toml:2:14: controller.turn_power = 200 is outside 0..100");
+    EXPECT_EQ(error_of("[[obstacle]]\nx_cm = 0\ny_cm = [0, 1e7]\n"), "s.toml:3:8: obstacle.y_cm = 1e+07 is outside -1e+06..1e+06");
+}
+
+TEST(Space, HowValuesFitIsLeftToEachPoint) {
+    // At the low end the object lies outside a 60 cm area: the space is valid, that point is not.
+    const Space s = parse_space("[arena]\nwidth_cm = [60, 200]\n[[object]]\nx_cm = 40\ny_cm = 0\n", "s.toml");
+    ASSERT_EQ(s.dims.size(), 1u);
+    EXPECT_THROW(scenario_text(s, {60}, 1), ScenarioError);
+    EXPECT_NO_THROW(scenario_text(s, {200}, 1));
+}
+
+TEST(Space, SubstitutionKeepsLinesCommentsAndColumns) {
+    const std::string text =
+        "# a family\n"
+        "[arena]\n"
+        "width_cm = [120, 240]   # wide\n"
+        "height_cm = [\n"
+        "  90,\n"
+        "  160]\n"
+        "corner_radius_cm = [10.5, 30]\n";
+    const Space s = parse_space(text, "f.toml");
+    ASSERT_EQ(s.dims.size(), 3u);
+    EXPECT_EQ(s.dims[0].key, "arena.width_cm") << "file order, not the table's key order";
+    EXPECT_EQ(s.dims[1].key, "arena.height_cm");
+    EXPECT_EQ(s.dims[2].key, "arena.corner_radius_cm");
+    EXPECT_EQ(s.dims[0].line, 3);
+    EXPECT_EQ(s.dims[0].column, 12);
+    EXPECT_FALSE(s.dims[2].integer) << "a length takes any number";
+    EXPECT_EQ(scenario_text(s, {150, 100.25, 12.5}, 7),
+              "seed = 7\n"
+              "# a family\n"
+              "[arena]\n"
+              "width_cm = 150          # wide\n" // the comment stays in its column
+              "height_cm = 100.25\n"
+              "\n"
+              "\n"
+              "corner_radius_cm = 12.5\n");
+    const Scenario sc = at(s, {150, 100.25, 12.5}, 7);
+    EXPECT_DOUBLE_EQ(sc.arena.width, 15.0);
+    EXPECT_DOUBLE_EQ(sc.arena.height, 10.025);
+    EXPECT_DOUBLE_EQ(sc.arena.corner_radius, 1.25);
+    EXPECT_EQ(sc.params.seed, 7u);
+    // Clamped to each range.
+    const Scenario lo = at(s, {0, -5, 1e9});
+    EXPECT_DOUBLE_EQ(lo.arena.width, 12.0);
+    EXPECT_DOUBLE_EQ(lo.arena.height, 9.0);
+    EXPECT_DOUBLE_EQ(lo.arena.corner_radius, 3.0);
+}
+
+TEST(Space, TheSeedIsReplacedWhereItStands) {
+    const Space s = parse_space("seed = 3   # the file's\nduration_s = [60, 120]\n", "s.toml");
+    ASSERT_TRUE(s.has_seed);
+    EXPECT_EQ(scenario_text(s, {90}, 12345), "seed = 12345   # the file's\nduration_s = 90\n");
+    // A space with no range is one scenario.
+    const Space one = parse_space("[arena]\nwidth_cm = 150\n", "s.toml");
+    EXPECT_TRUE(one.dims.empty());
+    EXPECT_EQ(scenario_text(one, {}, 4), "seed = 4\n[arena]\nwidth_cm = 150\n");
+    EXPECT_THROW(scenario_text(one, {1}, 4), std::invalid_argument);
+    EXPECT_THROW(scenario_text(s, {std::nan("")}, 4), std::invalid_argument);
+}
+
+TEST(Space, NumbersReadBackExactly) {
+    for (double v : {0.1, 1.0 / 3, 123.456, -0.0625, 1e-7, 2.5e20}) EXPECT_EQ(std::strtod(format_value(v, false).c_str(), nullptr), v);
+    EXPECT_EQ(format_value(0.1, false), "0.1");
+    EXPECT_EQ(format_value(7.0, true), "7");
+    const Space s = parse_space("[controller]\nedge_gain = [0.5, 0.9]\n", "s.toml");
+    EXPECT_EQ(at(s, {1.0 / 3 + 0.4}).params.edge_gain, 1.0 / 3 + 0.4);
+}
+
+TEST(Space, IntegerRanges) {
+    const Space s = parse_space("[arena]\nrandom_objects = [6, 12]\nwidth_cm = [150, 200]\n[controller]\nedge_speed = [20.0, 40]\n", "s.toml");
+    ASSERT_EQ(s.dims.size(), 3u);
+    EXPECT_TRUE(s.dims[0].integer);
+    EXPECT_FALSE(s.dims[1].integer) << "integer ends on a length are still a continuous range";
+    EXPECT_TRUE(s.dims[2].integer) << "whole floats on an integer key";
+    const Scenario sc = at(s, {7.6, 180.5, 33.2});
+    EXPECT_EQ(sc.arena.objects.size(), 8u);
+    EXPECT_DOUBLE_EQ(sc.arena.width, 18.05);
+    EXPECT_EQ(sc.params.edge_speed, 33);
+    EXPECT_NE(scenario_text(s, {7.6, 180.5, 33.2}, 1).find("edge_speed = 33\n"), std::string::npos) << "written as an integer";
+    EXPECT_EQ(at(s, {100, 180, 0}).arena.objects.size(), 12u) << "clamped";
+}
+
+TEST(Space, NominalIsTheDefaultScenariosValueElseLo) {
+    const Space s = parse_space(
+        "[arena]\nwidth_cm = [120, 240]\nrandom_objects = [6, 12]\nobstacle_size_cm = [25, 30]\n"
+        "[controller]\nedge_gain = [0.5, 0.9]\n[[obstacle]]\nx_cm = [-40, 40]\ny_cm = 0\n[[obstacle]]\nx_cm = 0\ny_cm = [-30, 30]\n",
+        "s.toml");
+    ASSERT_EQ(s.dims.size(), 6u);
+    EXPECT_EQ(s.dims[0].nominal, 180);
+    EXPECT_EQ(s.dims[1].nominal, 9);
+    EXPECT_EQ(s.dims[2].nominal, 25) << "the default 20 clamped into the range";
+    EXPECT_EQ(s.dims[3].nominal, 0.7);
+    EXPECT_EQ(s.dims[4].key, "obstacle[0].x_cm");
+    EXPECT_EQ(s.dims[4].nominal, -40) << "the default scenario lists no obstacle";
+    EXPECT_EQ(s.dims[5].key, "obstacle[1].y_cm");
+    EXPECT_EQ(s.dims[5].line, 12);
+}
