@@ -16,6 +16,37 @@ double line_distance(const Arena& a, Vec p) {
     return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0) - r;
 }
 
+Vec line_point(const Arena& a, double f) {
+    const double r = a.corner_radius;
+    const double hx = a.width / 2 - r, hy = a.height / 2 - r; // the corner arcs' centres
+    const double arc = kPi / 2 * r;
+    // Four legs from the bottom side's left end, counter-clockwise: a side, then the corner after it.
+    struct Leg {
+        Vec from, dir;
+        double length;
+        Vec corner;
+        double angle; // where the corner's arc starts, seen from its centre
+    };
+    const Leg legs[4] = {{{-hx, -hy - r}, {1, 0}, 2 * hx, {hx, -hy}, -kPi / 2},
+                         {{hx + r, -hy}, {0, 1}, 2 * hy, {hx, hy}, 0},
+                         {{hx, hy + r}, {-1, 0}, 2 * hx, {-hx, hy}, kPi / 2},
+                         {{-hx - r, hy}, {0, -1}, 2 * hy, {-hx, -hy}, kPi}};
+    const double total = 4 * hx + 4 * hy + 4 * arc;
+    // Measured from the bottom side's left end, the middle being where f = 0 stands.
+    double s = f * total + hx;
+    if (s >= total) s -= total;
+    for (const Leg& l : legs) {
+        if (s <= l.length) return {l.from.x + l.dir.x * s, l.from.y + l.dir.y * s};
+        s -= l.length;
+        if (s <= arc) {
+            const double t = r > 0 ? l.angle + s / r : l.angle;
+            return {l.corner.x + r * std::cos(t), l.corner.y + r * std::sin(t)};
+        }
+        s -= arc;
+    }
+    return {0, -hy - r}; // rounding past the last arc: the start again
+}
+
 bool inside(const Arena& a, Vec p, double margin) { return line_distance(a, p) <= -(a.line_width / 2 + margin); }
 
 bool in_home_area(const Arena& a, Vec p) { return std::hypot(p.x - a.hive.center.x, p.y - a.hive.center.y) < a.home_radius; }

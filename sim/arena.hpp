@@ -60,6 +60,11 @@ Arena default_arena(std::uint64_t seed);
 // Signed distance from p to the line's centre (negative inside the area).
 double line_distance(const Arena& a, Vec p);
 
+// The point at fraction f (0 <= f < 1) of the length of the line's centre path
+// (straight sides and corner arcs), counter-clockwise from the middle of its
+// bottom side: where `[hive] along_line` puts the hive.
+Vec line_point(const Arena& a, double f);
+
 // Whether p lies inside the search area, `margin` away from the line's inner edge.
 bool inside(const Arena& a, Vec p, double margin);
 

@@ -80,6 +80,15 @@ public:
         }
         out = v * scale;
     }
+    // The node at `key` without claiming it (nullptr when absent).
+    const toml::node* peek(const std::string& key) const { return t_.get(key); }
+    void string(const std::string& key, std::string& out) {
+        note(key, KeyInfo::other);
+        const toml::node* n = take(key);
+        if (n == nullptr) return;
+        if (!n->is_string()) fail(n->source(), name(key) + ": expected a string, found " + type_name(*n));
+        out = n->as_string()->get();
+    }
     void boolean(const std::string& key, bool& out) {
         note(key, KeyInfo::other);
         const toml::node* n = take(key);
@@ -182,6 +191,26 @@ void read_controller(TableReader& r, Params& p) {
     if (p.near_hive_cm_below < p.hive_cm_below) r.fail_here("controller: near_hive_cm_below is below hive_cm_below");
 }
 
+// start = "home": 35 cm from the hive toward the area's centre, facing it (the
+// default start is much that: 36 cm from the hive, 3 degrees off the centre).
+void read_start(TableReader& r, Arena& a) {
+    std::string start;
+    r.string("start", start);
+    if (start.empty()) return;
+    const toml::node* n = r.peek("start");
+    if (start != "home") r.fail(n->source(), "robot.start = \"" + start + "\": the one named start is \"home\"");
+    if (r.peek("x_cm") != nullptr || r.peek("y_cm") != nullptr || r.peek("heading_deg") != nullptr)
+        r.fail(n->source(), "robot.start places the robot: give it or x_cm, y_cm, heading_deg, not both");
+    const Vec c = a.hive.center;
+    const double d = std::hypot(c.x, c.y);
+    if (d < 1e-9) {
+        r.fail_here("robot: start = \"home\" needs the hive away from the area's centre");
+        return;
+    }
+    a.robot_start = {c.x - 3.5 * c.x / d, c.y - 3.5 * c.y / d};
+    a.robot_heading = std::atan2(-c.y, -c.x);
+}
+
 void read_robot(TableReader& r, RobotSpec& s, Arena& a) {
     r.number("x_cm", a.robot_start.x, -kBig, kBig, kCm);
     r.number("y_cm", a.robot_start.y, -kBig, kBig, kCm);
@@ -205,7 +234,24 @@ void read_robot(TableReader& r, RobotSpec& s, Arena& a) {
     r.number("us_noise_cm", s.us_noise_cm, 0, 255);
     r.number("battery_start_mv", s.battery_start_mv, 0, 10000);
     r.number("battery_drain_mv_s", s.battery_drain_mv_s, 0, 10000);
+    read_start(r, a);
     r.no_others();
+}
+
+// [faults]: the bounds of forager sim's fault options (src/cli/mission_options.cpp).
+void read_faults(TableReader& r, Faults& f) {
+    r.number("noise_scale", f.noise_scale, 0, 1000);
+    r.number("drop_rate", f.drop_rate, 0, 1);
+    r.number("touch_stuck_from_s", f.touch_stuck_from_s, 0, 1e7);
+    r.number("touch_stuck_to_s", f.touch_stuck_to_s, 0, 1e7);
+    r.number("motor_imbalance", f.motor_imbalance, -1, 1);
+    r.number("battery_start_mv", f.battery_start_mv, 1, 10000);
+    const toml::node* from = r.peek("touch_stuck_from_s");
+    const toml::node* to = r.peek("touch_stuck_to_s");
+    if ((from == nullptr) != (to == nullptr))
+        r.fail((from != nullptr ? from : to)->source(), "faults: touch_stuck_from_s and touch_stuck_to_s go together");
+    r.no_others();
+    if (f.touch_stuck_from_s > f.touch_stuck_to_s) r.fail_here("faults: touch_stuck_from_s is after touch_stuck_to_s");
 }
 
 // What [arena] says of the random layout, applied once every table is read.
@@ -235,9 +281,22 @@ void read_arena(TableReader& r, Arena& a, RandomLayout& random) {
     if (a.corner_radius > std::min(a.width, a.height) / 2) r.fail_here("arena: corner_radius_cm is more than half the area's side");
 }
 
+// The hive at a fraction of the line instead of at x, y ("anywhere on the line" in a space).
+void read_along_line(TableReader& r, Arena& a) {
+    double f = -1;
+    r.number("along_line", f, 0, 1);
+    if (f < 0) return;
+    const toml::node* n = r.peek("along_line");
+    if (f >= 1) r.fail(n->source(), "hive.along_line = 1 is a whole round: a fraction of the line is below 1");
+    if (r.peek("x_cm") != nullptr || r.peek("y_cm") != nullptr)
+        r.fail(n->source(), "hive.along_line places the hive: give it or x_cm, y_cm, not both");
+    a.hive.center = line_point(a, f);
+}
+
 void read_hive(TableReader& r, Arena& a) {
     r.number("x_cm", a.hive.center.x, -kBig, kBig, kCm);
     r.number("y_cm", a.hive.center.y, -kBig, kBig, kCm);
+    read_along_line(r, a);
     double size = a.hive.half_w * 2 / kCm;
     r.number("size_cm", size, 1, 1000);
     a.hive.half_w = a.hive.half_h = size * kCm / 2;
@@ -313,6 +372,10 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
         TableReader r = top.child(*t, "controller");
         read_controller(r, sc.params);
     }
+    if (const auto* t = top.table("faults")) {
+        TableReader r = top.child(*t, "faults");
+        read_faults(r, sc.faults);
+    }
     // The default scenario lists no obstacle or object: their keys have no default.
     if (const auto* arr = top.array_of_tables("obstacle"))
         for (const auto& n : *arr) {
@@ -345,7 +408,7 @@ std::map<std::string, KeyInfo> read_schema() {
     ReadMode mode;
     mode.values_only = true;
     mode.schema = &schema;
-    const std::string all_tables = "[arena]\n[hive]\n[robot]\n[controller]\n[[obstacle]]\n[[object]]\n";
+    const std::string all_tables = "[arena]\n[hive]\n[robot]\n[controller]\n[faults]\n[[obstacle]]\n[[object]]\n";
     parse_table(parse_toml(all_tables, "(schema)"), "(schema)", nullptr, mode);
     return schema;
 }

@@ -9,6 +9,7 @@
 
 #include "core/params.hpp"
 #include "sim/arena.hpp"
+#include "sim/mission.hpp"
 #include "sim/robot.hpp"
 
 namespace forager::sim {
@@ -18,6 +19,7 @@ struct Scenario {
     Params params;
     RobotSpec robot;
     double duration_s = 1200;
+    Faults faults; // [faults]: what forager sim's fault options set (they override it)
 };
 
 // "file:line:col: message" — the whole what() is that one line.

@@ -148,3 +148,100 @@ TEST(Space, NominalIsTheDefaultScenariosValueElseLo) {
     EXPECT_EQ(s.dims[5].key, "obstacle[1].y_cm");
     EXPECT_EQ(s.dims[5].line, 12);
 }
+
+TEST(Arena, LinePointRunsAlongTheLineCounterClockwiseFromTheBottomsMiddle) {
+    Arena a;
+    const Vec start = line_point(a, 0);
+    EXPECT_NEAR(start.x, 0, 1e-12);
+    EXPECT_NEAR(start.y, -a.height / 2, 1e-12);
+    const Vec half = line_point(a, 0.5);
+    EXPECT_NEAR(half.x, 0, 1e-9);
+    EXPECT_NEAR(half.y, a.height / 2, 1e-9);
+    const Vec quarter = line_point(a, 0.25);
+    EXPECT_NEAR(line_distance(a, quarter), 0, 1e-9);
+    EXPECT_GT(quarter.x, a.width / 2 - a.corner_radius) << "counter-clockwise: the right side or its corner";
+    // Every point on the line, each step as long as the last (length 2(w - 2r) + 2(h - 2r) + 2 pi r).
+    for (double r : {0.0, 2.0, 6.0}) {
+        a.corner_radius = r;
+        const double length = 2 * (a.width - 2 * r) + 2 * (a.height - 2 * r) + 2 * kPi * r;
+        Vec prev = line_point(a, 0);
+        for (int i = 1; i <= 1000; ++i) {
+            const Vec p = line_point(a, i / 1000.0 - (i == 1000 ? 1e-12 : 0));
+            EXPECT_NEAR(line_distance(a, p), 0, 1e-9) << r << " " << i;
+            const double step = std::hypot(p.x - prev.x, p.y - prev.y);
+            EXPECT_LE(step, length / 1000 + 1e-9) << r << " " << i;
+            EXPECT_GT(step, length / 1000 * (r > 0 ? 0.99 : 0.7)) << r << " " << i;
+            prev = p;
+        }
+    }
+}
+
+TEST(Scenario, HiveAlongTheLine) {
+    for (double f : {0.0, 0.25, 0.5, 0.8}) {
+        const Scenario sc = parse_scenario("[arena]\nwidth_cm = 150\n[hive]\nalong_line = " + format_value(f, false) + "\n", "s.toml");
+        EXPECT_NEAR(line_distance(sc.arena, sc.arena.hive.center), 0, 1e-9) << f;
+    }
+    EXPECT_NEAR(parse_scenario("[hive]\nalong_line = 0.5\n", "s.toml").arena.hive.center.y, 6.0, 1e-9);
+    const auto error_of_scenario = [](const std::string& text) -> std::string {
+        try {
+            parse_scenario(text, "s.toml");
+        } catch (const ScenarioError& e) {
+            return e.what();
+        }
+        return "(no error)";
+    };
+    EXPECT_EQ(error_of_scenario("[hive]\nx_cm = 10\nalong_line = 0.5\n"),
+              "s.toml:3:14: hive.along_line places the hive: give it or x_cm, y_cm, not both");
+    EXPECT_EQ(error_of_scenario("[hive]\nalong_line = 1\n"), "s.toml:2:14: hive.along_line = 1 is a whole round: a fraction of the line is below 1");
+    EXPECT_EQ(error_of_scenario("[hive]\nalong_line = -0.1\n"), "s.toml:2:14: hive.along_line = -0.1 is outside 0..1");
+    EXPECT_EQ(error_of_scenario("[robot]\nstart = \"away\"\n"), "s.toml:2:9: robot.start = \"away\": the one named start is \"home\"");
+    EXPECT_EQ(error_of_scenario("[robot]\nheading_deg = 90\nstart = \"home\"\n"),
+              "s.toml:3:9: robot.start places the robot: give it or x_cm, y_cm, heading_deg, not both");
+    EXPECT_EQ(error_of_scenario("[faults]\ntouch_stuck_to_s = 5\n"), "s.toml:2:20: faults: touch_stuck_from_s and touch_stuck_to_s go together");
+    EXPECT_EQ(error_of_scenario("[faults]\ntouch_stuck_from_s = 9\ntouch_stuck_to_s = 5\n"),
+              "s.toml:1:1: faults: touch_stuck_from_s is after touch_stuck_to_s");
+    EXPECT_EQ(error_of_scenario("[faults]\ndrop_rate = 2\n"), "s.toml:2:13: faults.drop_rate = 2 is outside 0..1");
+    EXPECT_EQ(error_of_scenario("[faults]\nbattery_start_mv = 0\n"), "s.toml:2:20: faults.battery_start_mv = 0 is outside 1..10000");
+}
+
+TEST(Scenario, StartAtHome) {
+    // The default hive: about the default start (60, -35) cm, heading 150 degrees.
+    const Scenario sc = parse_scenario("[robot]\nstart = \"home\"\n", "s.toml");
+    const Arena& a = sc.arena;
+    EXPECT_NEAR(std::hypot(a.robot_start.x - a.hive.center.x, a.robot_start.y - a.hive.center.y), 3.5, 1e-9);
+    EXPECT_NEAR(a.robot_start.x, 5.77, 0.01);
+    EXPECT_NEAR(a.robot_start.y, -3.78, 0.01);
+    EXPECT_NEAR(a.robot_heading * 180 / kPi, 146.77, 0.01);
+    // Facing the centre from a hive at the top's middle; the random layout kept away from that start.
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        const Scenario top = parse_scenario("seed = " + std::to_string(seed) + "\n[hive]\nalong_line = 0.5\n[robot]\nstart = \"home\"\n", "s.toml");
+        EXPECT_NEAR(top.arena.robot_start.x, 0, 1e-9);
+        EXPECT_NEAR(top.arena.robot_start.y, 2.5, 1e-9);
+        EXPECT_NEAR(top.arena.robot_heading, -kPi / 2, 1e-9);
+        for (const Vec& o : top.arena.objects)
+            EXPECT_GE(std::hypot(o.x - top.arena.robot_start.x, o.y - top.arena.robot_start.y), 1.5) << seed;
+        for (const Box& b : top.arena.obstacles)
+            EXPECT_GE(std::hypot(b.center.x - top.arena.robot_start.x, b.center.y - top.arena.robot_start.y), 1.5) << seed;
+    }
+}
+
+TEST(Scenario, FaultsTableReachesTheMission) {
+    const Scenario sc = parse_scenario(
+        "duration_s = 20\n[faults]\nnoise_scale = 2\ndrop_rate = 0.1\ntouch_stuck_from_s = 3\ntouch_stuck_to_s = 4\n"
+        "motor_imbalance = 0.9\nbattery_start_mv = 7500\n",
+        "s.toml");
+    EXPECT_EQ(sc.faults.noise_scale, 2);
+    EXPECT_EQ(sc.faults.drop_rate, 0.1);
+    EXPECT_EQ(sc.faults.touch_stuck_from_s, 3);
+    EXPECT_EQ(sc.faults.touch_stuck_to_s, 4);
+    EXPECT_EQ(sc.faults.motor_imbalance, 0.9);
+    EXPECT_EQ(sc.faults.battery_start_mv, 7500);
+    EXPECT_FALSE(parse_scenario("", "s.toml").faults.any()) << "no [faults]: none";
+    // The same Faults the mission takes: a right wheel at a tenth of its power drives another path.
+    MissionOptions plain, faulty;
+    plain.duration_s = faulty.duration_s = sc.duration_s;
+    faulty.faults = sc.faults;
+    const MissionResult r0 = run_mission(sc.arena, sc.params, sc.robot, plain);
+    const MissionResult r1 = run_mission(sc.arena, sc.params, sc.robot, faulty);
+    EXPECT_GT(std::abs(r0.distance_dm - r1.distance_dm), 1.0) << r0.distance_dm << " " << r1.distance_dm;
+}

@@ -28,6 +28,9 @@ namespace forager::sim { struct Faults; }
 namespace forager::cli {
 // Fault injection options shared by sim and sweep: --noise, --drop, --touch-stuck, --imbalance, --battery.
 void add_fault_options(CLI::App& app, sim::Faults& faults);
+// A scenario's [faults] with each fault option given on `app`'s command line
+// (add_fault_options wrote it into `given`) in place of that field.
+sim::Faults faults_over_scenario(const CLI::App& app, const sim::Faults& scenario, const sim::Faults& given);
 
 Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);

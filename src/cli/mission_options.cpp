@@ -1,5 +1,5 @@
 // The options forager sim and forager sweep share: the mission's duration and
-// fault injection.
+// fault injection (over a scenario's [faults]).
 #include <string>
 
 #include "cli/commands.hpp"
@@ -34,6 +34,20 @@ void add_fault_options(CLI::App& app, sim::Faults& f) {
         ->check(options::number_in({-1.0, 1.0}))->group("Faults");
     app.add_option("--battery", f.battery_start_mv, "fault: start the battery at MV millivolts")
         ->check(options::number_in({1.0, 10000.0}, "millivolts"))->group("Faults");
+}
+
+sim::Faults faults_over_scenario(const CLI::App& app, const sim::Faults& scenario, const sim::Faults& given) {
+    const auto on_command_line = [&app](const char* option) { return app.get_option(option)->count() > 0; };
+    sim::Faults f = scenario;
+    if (on_command_line("--noise")) f.noise_scale = given.noise_scale;
+    if (on_command_line("--drop")) f.drop_rate = given.drop_rate;
+    if (on_command_line("--touch-stuck")) {
+        f.touch_stuck_from_s = given.touch_stuck_from_s;
+        f.touch_stuck_to_s = given.touch_stuck_to_s;
+    }
+    if (on_command_line("--imbalance")) f.motor_imbalance = given.motor_imbalance;
+    if (on_command_line("--battery")) f.battery_start_mv = given.battery_start_mv;
+    return f;
 }
 
 } // namespace forager::cli
