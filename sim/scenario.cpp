@@ -1,6 +1,8 @@
 #include "sim/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -51,7 +53,10 @@ public:
         KeyInfo& k = (*mode_.schema)[name(key)];
         k.type = type;
         k.has_default = nominals_ && value >= lo && value <= hi;
-        k.default_value = value;
+        // Back in the file's units through a conversion: 12 digits drop its rounding (150.00000000000003 deg).
+        char text[32];
+        std::snprintf(text, sizeof text, "%.12g", value);
+        k.default_value = std::strtod(text, nullptr);
     }
 
     const toml::node* take(const std::string& key) {

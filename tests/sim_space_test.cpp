@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "sim/scenario.hpp"
+#include "core/rng.hpp"
 #include "sim/space.hpp"
 
 using namespace forager::sim;
@@ -147,6 +149,8 @@ TEST(Space, NominalIsTheDefaultScenariosValueElseLo) {
     EXPECT_EQ(s.dims[4].nominal, -40) << "the default scenario lists no obstacle";
     EXPECT_EQ(s.dims[5].key, "obstacle[1].y_cm");
     EXPECT_EQ(s.dims[5].line, 12);
+    // Converted back to the file's units without rounding noise.
+    EXPECT_EQ(parse_space("[robot]\nheading_deg = [140, 160]\n", "s.toml").dims[0].nominal, 150);
 }
 
 TEST(Arena, LinePointRunsAlongTheLineCounterClockwiseFromTheBottomsMiddle) {
@@ -244,4 +248,74 @@ TEST(Scenario, FaultsTableReachesTheMission) {
     const MissionResult r0 = run_mission(sc.arena, sc.params, sc.robot, plain);
     const MissionResult r1 = run_mission(sc.arena, sc.params, sc.robot, faulty);
     EXPECT_GT(std::abs(r0.distance_dm - r1.distance_dm), 1.0) << r0.distance_dm << " " << r1.distance_dm;
+}
+
+namespace {
+const std::string kSpaces = std::string(FORAGER_SCENARIOS) + "/../spaces";
+
+// Of `n` points drawn uniformly from `s` (each with its own layout seed), how many are no valid world.
+int invalid_points(const Space& s, int n, std::string& first_error) {
+    forager::Rng rng = forager::Rng::seeded(2024, 1);
+    int invalid = 0;
+    for (int i = 0; i < n; ++i) {
+        std::vector<double> v;
+        for (const Dimension& d : s.dims) v.push_back(d.lo + (d.hi - d.lo) * rng.unit());
+        try {
+            scenario_text(s, v, static_cast<std::uint64_t>(i + 1));
+        } catch (const ScenarioError& e) {
+            if (invalid++ == 0) first_error = e.what();
+        }
+    }
+    return invalid;
+}
+} // namespace
+
+TEST(Space, ShippedSpacesLoadAndTheirPointsAreWorlds) {
+    struct Shipped {
+        const char* file;
+        bool lo_is_a_world; // the all-min corner
+        int invalid_of_200; // at most this many uniform points are no world
+    };
+    // paper-family's all-min corner is a 1.2 x 0.9 m arena with the hive at the bottom's middle: its
+    // home area and the obstacle's lane leave no room for an obstacle (5 of these 200 points are so).
+    for (const Shipped& sh : {Shipped{"paper-family.toml", false, 10}, Shipped{"default-arena.toml", true, 0}}) {
+        const Space s = load_space(kSpaces + "/" + sh.file);
+        ASSERT_FALSE(s.dims.empty()) << sh.file;
+        std::vector<double> lo, hi, nominal;
+        for (const Dimension& d : s.dims) {
+            lo.push_back(d.lo);
+            hi.push_back(d.hi);
+            nominal.push_back(d.nominal);
+        }
+        for (std::uint64_t seed : {1, 2, 3}) {
+            EXPECT_NO_THROW(scenario_text(s, hi, seed)) << sh.file << " seed " << seed;
+            EXPECT_NO_THROW(scenario_text(s, nominal, seed)) << sh.file << " seed " << seed;
+            if (sh.lo_is_a_world) EXPECT_NO_THROW(scenario_text(s, lo, seed)) << sh.file << " seed " << seed;
+            else EXPECT_THROW(scenario_text(s, lo, seed), ScenarioError) << sh.file << " seed " << seed;
+        }
+        std::string first;
+        const int invalid = invalid_points(s, 200, first);
+        std::printf("%s: %zu dimensions, %d of 200 uniform points no world%s%s\n", sh.file, s.dims.size(), invalid,
+                    invalid ? ", first: " : "", first.c_str());
+        EXPECT_LE(invalid, sh.invalid_of_200) << first;
+    }
+}
+
+TEST(Space, DefaultArenasNominalPointIsTheDefaultMission) {
+    const Space s = load_space(kSpaces + "/default-arena.toml");
+    std::vector<double> nominal;
+    for (const Dimension& d : s.dims) nominal.push_back(d.nominal);
+    const Scenario sc = parse_scenario(scenario_text(s, nominal, 5), s.name);
+    const Scenario def = default_scenario(5);
+    EXPECT_EQ(sc.arena.width, def.arena.width);
+    EXPECT_EQ(sc.arena.height, def.arena.height);
+    EXPECT_DOUBLE_EQ(sc.arena.hive.center.x, def.arena.hive.center.x); // 87 cm * 0.1 is 8.700000000000001
+    EXPECT_EQ(sc.arena.robot_heading, def.arena.robot_heading);
+    ASSERT_EQ(sc.arena.objects.size(), def.arena.objects.size());
+    for (std::size_t i = 0; i < def.arena.objects.size(); ++i) EXPECT_EQ(sc.arena.objects[i].x, def.arena.objects[i].x) << i;
+    EXPECT_EQ(sc.arena.obstacles[0].half_w, def.arena.obstacles[0].half_w);
+    EXPECT_EQ(sc.robot.light_noise, def.robot.light_noise);
+    EXPECT_EQ(sc.params.edge_gain, def.params.edge_gain);
+    EXPECT_EQ(sc.params.edge_speed, def.params.edge_speed);
+    EXPECT_FALSE(sc.faults.any());
 }
