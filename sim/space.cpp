@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -198,6 +199,8 @@ std::string scenario_text(const Space& space, const std::vector<double>& values,
     if (values.size() != space.dims.size())
         throw std::invalid_argument("scenario_text: " + std::to_string(values.size()) + " values for " +
                                     std::to_string(space.dims.size()) + " dimensions");
+    if (seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        throw std::invalid_argument("scenario_text: seed " + std::to_string(seed) + " is above 2^63-1, a TOML integer's limit");
     std::vector<std::string> written;
     for (std::size_t i = 0; i < values.size(); ++i) {
         const Dimension& d = space.dims[i];

@@ -47,7 +47,8 @@ Space load_space(const std::string& path);
 // file's top-level seed, or inserted as a first line `seed = N` when it has
 // none). The result parses with parse_scenario, or this throws ScenarioError
 // when the point is no valid world (objects that do not fit, ...). Throws
-// std::invalid_argument when `values` does not match the dimensions or holds NaN.
+// std::invalid_argument when `values` does not match the dimensions or holds
+// NaN, or `seed` is above 2^63-1 (a TOML integer cannot hold it).
 std::string scenario_text(const Space& space, const std::vector<double>& values, std::uint64_t seed);
 
 // The number as it is written into a scenario: it parses back to the same double.

@@ -111,6 +111,8 @@ TEST(Space, TheSeedIsReplacedWhereItStands) {
     EXPECT_EQ(scenario_text(one, {}, 4), "seed = 4\n[arena]\nwidth_cm = 150\n");
     EXPECT_THROW(scenario_text(one, {1}, 4), std::invalid_argument);
     EXPECT_THROW(scenario_text(s, {std::nan("")}, 4), std::invalid_argument);
+    EXPECT_NO_THROW(scenario_text(s, {90}, 9223372036854775807u));
+    EXPECT_THROW(scenario_text(s, {90}, 9223372036854775808u), std::invalid_argument);
 }
 
 TEST(Space, NumbersReadBackExactly) {
