@@ -14,16 +14,22 @@ target_link_libraries(forager_scenario PUBLIC forager_core PRIVATE tomlplusplus:
 add_library(forager_sim STATIC
   world.cpp
   mission.cpp
+  parts/part.cpp
   parts/faults.cpp
   parts/recorder.cpp
   parts/trace_writer.cpp
   parts/work_cycles.cpp
   parts/odometry.cpp
   parts/deliveries.cpp
+  parts/row_coverage.cpp
   monitors/escaped.cpp
   monitors/battery_stop.cpp
   monitors/recollected.cpp
   monitors/stuck.cpp
+  monitors/no_loss.cpp
+  monitors/delivers.cpp
+  monitors/released_at_home.cpp
+  monitors/battery_home.cpp
   report.cpp
   sweep.cpp
   recording.cpp

@@ -5,14 +5,20 @@
 #include <vector>
 
 #include "core/controller.hpp"
+#include "sim/monitors/battery_home.hpp"
 #include "sim/monitors/battery_stop.hpp"
+#include "sim/monitors/delivers.hpp"
 #include "sim/monitors/escaped.hpp"
+#include "sim/monitors/no_loss.hpp"
 #include "sim/monitors/recollected.hpp"
+#include "sim/monitors/released_at_home.hpp"
 #include "sim/monitors/stuck.hpp"
 #include "sim/parts/deliveries.hpp"
 #include "sim/parts/faults.hpp"
 #include "sim/parts/odometry.hpp"
+#include "sim/parts/predicate_log.hpp"
 #include "sim/parts/recorder.hpp"
+#include "sim/parts/row_coverage.hpp"
 #include "sim/parts/trace_writer.hpp"
 #include "sim/parts/work_cycles.hpp"
 #include "sim/world.hpp"
@@ -20,10 +26,21 @@
 
 namespace forager::sim {
 
+const std::vector<std::string>& property_names() {
+    static const std::vector<std::string> names = {"inside", "no-loss", "no-stuck", "delivers", "released-at-home", "battery-home"};
+    return names;
+}
+
 bool MissionResult::has(const std::string& kind) const {
     for (const auto& f : failures)
         if (f.kind == kind) return true;
     return false;
+}
+
+const Margin* MissionResult::margin(const std::string& property) const {
+    for (const auto& m : margins)
+        if (m.property == property) return &m;
+    return nullptr;
 }
 
 namespace {
@@ -31,19 +48,29 @@ using Parts = std::vector<std::unique_ptr<MissionPart>>;
 
 // The loop's parts, in the order their hooks run: the order decides the order
 // of failures reported on one tick, so it is part of the trace's byte identity.
-Parts make_parts(const Arena& arena, const MissionOptions& opt, const World& world, MissionResult& res) {
+// The monitors that keep margins but report no failure of the paper's kinds
+// come last, so those kinds keep their order.
+Parts make_parts(const Arena& arena, const RobotSpec& robot, const MissionOptions& opt, const World& world,
+                 std::size_t rows, MissionResult& res) {
     Parts parts;
     parts.push_back(std::make_unique<Odometry>(arena.robot_start, opt.control_dt));
     parts.push_back(std::make_unique<Recorder>(arena, opt.record_every_s, res));
     parts.push_back(std::make_unique<TraceWriter>(opt.trace_csv));
     parts.push_back(std::make_unique<WorkCycles>());
+    parts.push_back(std::make_unique<RowCoverage>(rows, res));
+    parts.push_back(std::make_unique<PredicateLog>(opt.keep_predicates));
     auto deliveries = std::make_unique<Deliveries>(arena, world, res);
+    const Deliveries& home = *deliveries;
     parts.push_back(std::make_unique<BatteryStopMonitor>());
-    parts.push_back(std::make_unique<StuckMonitor>(arena, opt, *deliveries));
-    auto recollected = std::make_unique<RecollectedMonitor>(*deliveries);
+    parts.push_back(std::make_unique<StuckMonitor>(arena, opt, home));
+    auto recollected = std::make_unique<RecollectedMonitor>(home);
     parts.push_back(std::move(deliveries));
     parts.push_back(std::move(recollected));
-    parts.push_back(std::make_unique<EscapedMonitor>(opt.escape_grace_s));
+    parts.push_back(std::make_unique<EscapedMonitor>(opt.escape_grace_s, arena, robot));
+    parts.push_back(std::make_unique<NoLossMonitor>(arena, home));
+    parts.push_back(std::make_unique<ReleasedAtHomeMonitor>(arena));
+    parts.push_back(std::make_unique<DeliversMonitor>(home, opt.duration_s));
+    parts.push_back(std::make_unique<BatteryHomeMonitor>(arena, home, opt.duration_s));
     return parts;
 }
 } // namespace
@@ -56,7 +83,8 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     MissionResult res;
     res.chart = opt.chart;
     res.seed = params.seed;
-    const Parts parts = make_parts(arena, opt, world, res);
+    for (const auto& name : property_names()) res.margins.push_back({name, 1, 0, 0, 0, ""});
+    const Parts parts = make_parts(arena, robot, opt, world, controller.chart().graph().rows.size(), res);
 
     // Control ticks and physics steps interleave on one clock until time is
     // up, the robot has left the area or every object is home.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "core/predicates.hpp"
 #include "sim/arena.hpp"
 #include "sim/recording.hpp"
 #include "sim/robot.hpp"
@@ -36,6 +37,8 @@ struct MissionOptions {
     double physics_dt = 1.0 / 60;  // fixed Box2D step
     double control_dt = 0.02;      // 50 Hz control ticks
     // The failure monitors' settings (sim/monitors/stuck.hpp, escaped.hpp).
+    // The stuck window and radius are for the default 180 x 120 cm arena: the
+    // monitor scales both by the arena's half-perimeter (arena_scale()).
     double stuck_window_s = 90;    // stuck: no delivery while confined for this long, not resting
     double stuck_radius = 4.0;     // stuck in place: within this (dm) of one place
     double turn_back_radius = 1.0; // stuck in a loop: turned back again within this (dm) of an earlier turn-back
@@ -43,14 +46,28 @@ struct MissionOptions {
     std::string trace_csv;         // one row per control tick, if set
     Faults faults;
     double record_every_s = 0;     // > 0: keep a Recording sampled this often (pictures, replay)
+    bool keep_predicates = false;  // keep every control tick's predicates (MissionResult::predicates)
 };
 
 struct Failure {
-    std::string kind; // stuck, escaped, re-collected, battery-stop
+    std::string kind; // stuck, escaped, re-collected, battery-stop, lost, undelivered, released-away, battery-away
     double t = 0;
     double x = 0, y = 0;
     std::string why; // stuck: which of its shapes, since when ("" for the others)
 };
+
+// A mission property's margin: scaled, dimensionless, negative = violated
+// (docs/simulator.md, "Monitors and margins", says each scale).
+struct Margin {
+    std::string property; // "inside", "no-loss", "no-stuck", "delivers", "released-at-home", "battery-home"
+    double value = 0;     // the minimum over the mission (for each property: see its monitor)
+    double t = 0;         // when that minimum was first reached (s)
+    double x = 0, y = 0;  // where (dm): the robot, or the object concerned
+    std::string why;      // one short phrase, e.g. "object 3 wholly over the line"
+};
+
+// The properties, in the order MissionResult::margins holds them.
+const std::vector<std::string>& property_names();
 
 struct MissionResult {
     std::string chart;
@@ -66,7 +83,11 @@ struct MissionResult {
     double sim_s = 0;
     double wall_s = 0;
     Recording recording; // when MissionOptions::record_every_s > 0
+    std::vector<Margin> margins;        // one per property, property_names() order
+    std::vector<int> rows_fired;        // per chart row (ChartGraph::rows index): control ticks on which it fired
+    std::vector<Predicates> predicates; // per control tick, when MissionOptions::keep_predicates (the checker's replay)
     bool has(const std::string& kind) const;
+    const Margin* margin(const std::string& property) const; // nullptr if unknown
 };
 
 // Runs the mission loop (sim/mission.cpp) with its parts (sim/parts/) and

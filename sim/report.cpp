@@ -37,6 +37,11 @@ std::string format_report(const MissionResult& r) {
         o << buf;
         if (!f.why.empty()) o << " [" << f.why << "]";
     }
+    o << "\nmargins:";
+    for (const auto& m : r.margins) {
+        std::snprintf(buf, sizeof buf, " %s=%.3f", m.property.c_str(), m.value);
+        o << buf;
+    }
     std::snprintf(buf, sizeof buf, "\nsimulated %.0f s in %.3f s of wall time: %.0fx real time\n", r.sim_s, r.wall_s,
                   r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
     o << buf;
@@ -46,7 +51,9 @@ std::string format_report(const MissionResult& r) {
 nlohmann::json report_json(const MissionResult& r) {
     nlohmann::json failures = nlohmann::json::array();
     for (const auto& f : r.failures) failures.push_back({{"kind", f.kind}, {"t", f.t}, {"x_dm", f.x}, {"y_dm", f.y}, {"why", f.why}});
-    return {{"chart", r.chart},         {"seed", r.seed},           {"collection_s", r.collection_s},
+    nlohmann::json margins = nlohmann::json::object();
+    for (const auto& m : r.margins) margins[m.property] = m.value;
+    return {{"margins", margins}, {"rows", r.rows_fired}, {"chart", r.chart},         {"seed", r.seed},           {"collection_s", r.collection_s},
             {"delivered", r.delivered}, {"objects", r.objects},     {"work_cycles", r.work_cycles},
             {"rests", r.rests},         {"distance_dm", r.distance_dm}, {"time_in_s", r.time_in},
             {"failures", failures},     {"sim_s", r.sim_s},         {"wall_s", r.wall_s}};

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 #include "sim/parts/work_cycles.hpp"
 
@@ -21,9 +23,30 @@ Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const 
     return in_place ? Confinement::InPlace : at_home ? Confinement::AtHome : Confinement::None;
 }
 
+Confined confined_tail(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius) {
+    if (recent.empty()) return {};
+    // At home: back from the last sample while they are in the home area.
+    std::size_t home = recent.size();
+    while (home > 0 && in_home_area(arena, recent[home - 1].second)) --home;
+    // In place: the first sample that all later ones stay within radius of
+    // (newest first: a roaming robot fails at once).
+    const auto all_near = [&](std::size_t k) {
+        for (std::size_t j = recent.size() - 1; j > k; --j)
+            if (!(dist(recent[j].second, recent[k].second) < radius)) return false;
+        return true;
+    };
+    std::size_t place = 0;
+    while (!all_near(place)) ++place; // the last sample is near itself
+    if (home < recent.size() && home <= place) return {recent[home].first, Confinement::AtHome};
+    return {recent[place].first, Confinement::InPlace};
+}
+
+double arena_scale(const Arena& arena) { return (arena.width + arena.height) / (18.0 + 12.0); }
+
 std::optional<double> TurnBacks::tick(Phase phase, int held, Vec at, double t, double radius, double away) {
     const bool turned_back = phase == Phase::Backoff && before != Phase::Backoff;
     before = phase;
+    nearest = std::numeric_limits<double>::infinity();
     if (held != object) {
         object = held;
         places.clear();
@@ -31,6 +54,8 @@ std::optional<double> TurnBacks::tick(Phase phase, int held, Vec at, double t, d
     if (held < 0) return std::nullopt;
     for (Place& p : places) p.left = p.left || dist(p.at, at) > away;
     if (!turned_back) return std::nullopt;
+    for (const Place& p : places)
+        if (p.left) nearest = std::min(nearest, dist(p.at, at));
     const auto again = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.left && dist(p.at, at) < radius; });
     const std::optional<double> since = again == places.end() ? std::nullopt : std::optional<double>(again->t);
     places.push_back({at, t});
@@ -41,6 +66,12 @@ void StuckMonitor::on_tick(const Tick& tick, MissionResult& res) {
     const Phase phase = tick.controller.clocks().phase;
     const Vec at{tick.pose.x, tick.pose.y};
     const auto loop = turn_backs_.tick(phase, tick.world.held_object(), at, tick.t, turn_back_radius_, radius_);
+    if (!reported_ && std::isfinite(turn_backs_.nearest))
+        observe((turn_backs_.nearest - turn_back_radius_) / turn_back_radius_, tick.t, at, [&] {
+            char why[96];
+            std::snprintf(why, sizeof why, "turned back %.0f cm from an earlier turn-back of this return", turn_backs_.nearest * 10);
+            return std::string(why);
+        });
     if (loop && !reported_) {
         char why[96];
         std::snprintf(why, sizeof why, "turned back again where this return was turned back at %.1f s", *loop);
@@ -58,6 +89,7 @@ void StuckMonitor::check_confined(const Tick& tick, MissionResult& res) {
     while (recent_.front().first < t - window_s_) recent_.pop_front();
     const bool long_enough = t - deliveries_.last_delivery_s() >= window_s_ &&
                              recent_.front().first <= t - window_s_ + 1;
+    observe_confined(tick);
     const Confinement shape = long_enough ? confinement(recent_, arena_, radius_) : Confinement::None;
     if (shape == Confinement::None) return;
     char why[96];
@@ -67,6 +99,22 @@ void StuckMonitor::check_confined(const Tick& tick, MissionResult& res) {
         std::snprintf(why, sizeof why, "never out of the home area since %.1f s", recent_.front().first);
     report(res, t, tick.pose, why);
     reported_ = true;
+}
+
+void StuckMonitor::observe_confined(const Tick& tick) {
+    // Each sample stands for the second up to it: the detector's window is full
+    // at t - front + 1 >= window, so that is how long the shape has held.
+    const double t = tick.t;
+    const Confined tail = confined_tail(recent_, arena_, radius_);
+    const double held = std::min(t - tail.since + 1, t - deliveries_.last_delivery_s());
+    observe(1 - held / window_s_, t, Vec{tick.pose.x, tick.pose.y}, [&] {
+        char why[96];
+        if (tail.shape == Confinement::AtHome)
+            std::snprintf(why, sizeof why, "never out of the home area for %.0f s", held);
+        else
+            std::snprintf(why, sizeof why, "within %.0f cm of one place for %.0f s", radius_ * 10, held);
+        return std::string(why);
+    });
 }
 
 } // namespace forager::sim

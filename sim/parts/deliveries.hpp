@@ -16,6 +16,7 @@ public:
     void on_end(MissionResult& res) override;
 
     bool at_home(int object) const { return home_.count(object) > 0; }
+    std::size_t home_count() const { return home_.size(); }
     double last_delivery_s() const { return last_delivery_s_; }
 
 private:

@@ -41,18 +41,39 @@ public:
 // A mission property watched over the whole run (escaped, stuck, ...): it
 // sees every tick or step and reports a violation as a Failure of its kind,
 // with when, where and why (each monitor says whether once or every time).
+// A property's monitor also keeps its Margin: the running minimum of a signed,
+// scaled value (at most 1), from the same computation as its failures, so the
+// margin is negative exactly when the monitor has reported (docs/simulator.md).
 class Monitor : public MissionPart {
 public:
-    explicit Monitor(const char* kind) : kind_(kind) {}
+    // `property`: the margin it keeps (nullptr: an event monitor, no margin);
+    // `why_fine`: the margin's why while nothing lowers it below 1.
+    explicit Monitor(const char* kind, const char* property = nullptr, const char* why_fine = "");
     const char* kind() const { return kind_; }
+    // Runs finish(), then writes the margin into its place in res.margins.
+    void on_end(MissionResult& res) final;
 
 protected:
-    void report(MissionResult& res, double t, Pose at, std::string why = "") const {
-        res.failures.push_back({kind_, t, at.x, at.y, std::move(why)});
+    // End-of-mission checks (delivers, battery-home), before the margin is written.
+    virtual void finish(MissionResult&) {}
+    // A new value of the property: kept when below the running minimum (why() is called only then).
+    template <class Why>
+    void observe(double value, double t, Vec at, Why&& why) {
+        if (value >= margin_.value) return;
+        margin_.value = value;
+        margin_.t = t;
+        margin_.x = at.x;
+        margin_.y = at.y;
+        margin_.why = why();
     }
+    void report(MissionResult& res, double t, Pose at, std::string why = "") { report(res, t, Vec{at.x, at.y}, std::move(why)); }
+    void report(MissionResult& res, double t, Vec at, std::string why = "");
 
 private:
-    const char* kind_; // the Failure::kind it reports
+    const char* kind_;     // the Failure::kind it reports
+    const char* property_; // the Margin::property it keeps (nullptr: none)
+    Margin margin_;        // the running minimum
+    int failures_ = 0;     // failures reported so far
+    Failure first_;        // the first of them: the margin's when and where if its minimum was not below 0
 };
-
 } // namespace forager::sim

@@ -11,7 +11,7 @@ Controller::Controller(std::unique_ptr<Chart> chart, const Params& params)
 Controller::Controller(const Controller& o)
     : chart_(o.chart_->clone()), params_(o.params_), behaviors_(o.behaviors_), started_(o.started_),
       phase_start_s_(o.phase_start_s_), work_start_s_(o.work_start_s_), clocks_(o.clocks_),
-      predicates_(o.predicates_), last_row_(o.last_row_), leaf_(o.leaf_) {}
+      predicates_(o.predicates_), last_row_(o.last_row_), fired_row_(o.fired_row_), leaf_(o.leaf_) {}
 
 const StateInfo& Controller::leaf() const {
     return chart_->graph().states[static_cast<std::size_t>(leaf_)];
@@ -40,6 +40,7 @@ MotorCommand Controller::tick(const Readings& r, double now_s) {
     clocks_.battery_was_low = predicates_[Pred::batt_low];
 
     const int row = chart_->step(predicates_);
+    fired_row_ = row;
     if (row >= 0) {
         last_row_ = row;
         const bool was_resting = before.phase == Phase::Rest;

@@ -30,6 +30,8 @@ public:
     // The row that fired last (-1 before any), its negotiator ("" if it is a
     // sequencing row) and its guard as written.
     int last_row() const { return last_row_; }
+    // The row that fired on the last tick (-1 if none did): physical row coverage.
+    int fired_row() const { return fired_row_; }
     std::string last_negotiator() const;
     // What ran on the last tick, e.g. "Avoid Obstacle".
     const char* behavior() const;
@@ -48,6 +50,7 @@ private:
     Clocks clocks_;
     Predicates predicates_;
     int last_row_ = -1;
+    int fired_row_ = -1; // the row of the last tick (-1: none fired)
     int leaf_ = -1;
 };
 
