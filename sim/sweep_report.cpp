@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/report.hpp"
+#include "statecharts/charts.hpp"
 
 namespace forager::sim {
 
@@ -51,6 +52,17 @@ std::pair<double, double> wilson95(int k, int n) {
     return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
+namespace {
+// One mission's per-row tick counts: each row that fired counts one mission.
+void count_rows(SweepGroup& g, const nlohmann::json& rows) {
+    if (!rows.is_array()) throw nlohmann::json::type_error::create(302, "rows is not an array", &rows);
+    ++g.missions_with_rows;
+    if (g.missions_fired.size() < rows.size()) g.missions_fired.resize(rows.size(), 0);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (rows[i].get<int>() > 0) ++g.missions_fired[i];
+}
+} // namespace
+
 std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
     std::vector<SweepGroup> groups;
     for (const auto& file : files) {
@@ -75,7 +87,7 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
                     return x.chart == chart && x.scenario == scenario && x.faults == faults && x.strategy == strategy;
                 });
                 if (g == groups.end())
-                    g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}});
+                    g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, 0, {}});
                 ++g->missions;
                 const int delivered = j["delivered"].get<int>(), objects = j["objects"].get<int>();
                 g->delivered += delivered;
@@ -89,6 +101,7 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
                 }
                 if (!failed) ++g->complete;
                 for (const auto& t : j["collection_s"]) g->collection_s.push_back(t.get<double>());
+                if (j.contains("rows")) count_rows(*g, j["rows"]);
             } catch (const nlohmann::json::exception&) {
                 throw bad("a field has the wrong type");
             }
@@ -127,8 +140,46 @@ std::string format_sweeps(const std::vector<SweepGroup>& groups) {
             std::snprintf(buf, sizeof buf, " %s %.1f%% of missions;", kind.c_str(), 100.0 * n / g.missions);
             o << buf;
         }
-        o << "\n";
+        o << "\n" << format_row_coverage(g);
     }
+    return o.str();
+}
+
+namespace {
+// "Search/Wander -> Grasp [obj]" for each row of the group's chart, or nothing
+// when the chart is not known here or has another number of rows.
+std::vector<std::string> row_names(const SweepGroup& g) {
+    std::unique_ptr<Chart> chart;
+    try {
+        const bool edge = g.strategy.find("exit-home=edge-follow") != std::string::npos;
+        chart = make_chart(g.chart, edge ? ExitMode::EdgeFollow : ExitMode::BackoffTurn);
+    } catch (const std::invalid_argument&) {
+        return {};
+    }
+    const ChartGraph& graph = chart->graph();
+    if (graph.rows.size() != g.missions_fired.size()) return {};
+    std::vector<std::string> names;
+    for (const RowInfo& row : graph.rows) {
+        const auto path = [&](int s) { return graph.states[static_cast<std::size_t>(s)].path; };
+        names.push_back(path(row.source) + " -> " + path(row.target) + " [" + row.guard + "]");
+    }
+    return names;
+}
+} // namespace
+
+std::string format_row_coverage(const SweepGroup& g) {
+    std::ostringstream o;
+    if (g.missions_with_rows == 0) return "  rows: no per-row counts in these lines\n";
+    const std::vector<std::string> names = row_names(g);
+    o << "  rows fired (missions of " << g.missions_with_rows << "):\n";
+    std::string never;
+    char buf[48];
+    for (std::size_t i = 0; i < g.missions_fired.size(); ++i) {
+        std::snprintf(buf, sizeof buf, "    %3zu %6d  ", i, g.missions_fired[i]);
+        o << buf << (names.empty() ? "" : names[i]) << "\n";
+        if (g.missions_fired[i] == 0) never += (never.empty() ? "" : ", ") + std::to_string(i);
+    }
+    o << "  " << (never.empty() ? "every row fired" : "rows no mission fired: " + never) << "\n";
     return o.str();
 }
 

@@ -14,6 +14,8 @@ struct SweepGroup {
     long delivered = 0, objects = 0;
     std::map<std::string, int> missions_with; // failure kind -> missions that had it
     std::vector<double> collection_s;         // every delivered object's time
+    int missions_with_rows = 0;               // missions whose line has per-row counts ("rows")
+    std::vector<int> missions_fired;          // per chart row (ChartGraph::rows index): missions in which it fired
 };
 
 struct Stats {
@@ -29,6 +31,10 @@ std::pair<double, double> wilson95(int k, int n);
 std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files);
 
 std::string format_sweeps(const std::vector<SweepGroup>& groups);
+// Physical row coverage, per group: each row of the group's chart (its source
+// -> target states and guard) with the missions in which it fired, then the
+// rows no mission fired ("every row fired" when none).
+std::string format_row_coverage(const SweepGroup& g);
 std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups);
 // Per group: a box plot of per-object times (whiskers at p10/p90) beside the
 // paper's nine, and bars of the share of missions with each failure.

@@ -11,6 +11,7 @@
 
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"
+#include "statecharts/charts.hpp"
 
 using namespace forager::sim;
 
@@ -137,5 +138,79 @@ TEST(SweepReport, ABadLineIsNamed) {
     } catch (const std::runtime_error& e) {
         EXPECT_EQ(std::string(e.what()), out + ":2: no 'delivered'");
     }
+    std::remove(out.c_str());
+}
+
+namespace {
+// A sweep line of `chart` with these per-row tick counts (or none).
+std::string line_with_rows(const std::string& chart, const std::string& rows) {
+    return "{\"chart\":\"" + chart + "\",\"seed\":1,\"delivered\":0,\"objects\":9,\"collection_s\":[],\"failures\":[]" +
+           (rows.empty() ? "" : ",\"rows\":" + rows) + "}\n";
+}
+// "[n0,n1,...]": `rows` zeros but for the given (row, ticks).
+std::string counts(std::size_t rows, const std::vector<std::pair<std::size_t, int>>& fired) {
+    std::vector<int> v(rows, 0);
+    for (const auto& [row, n] : fired) v[row] = n;
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+    return s + "]";
+}
+} // namespace
+
+TEST(SweepReport, RowCoverageCountsMissionsPerRowAndNamesTheRows) {
+    const auto chart = forager::make_chart("fixed");
+    const auto& graph = chart->graph();
+    const std::size_t n = graph.rows.size();
+    const std::string out = temp_path("rows.jsonl");
+    // Two missions: row 0 fires in both (5 and 2 ticks), the last row in one; every other row in neither.
+    { std::ofstream(out) << line_with_rows("fixed", counts(n, {{0, 5}, {n - 1, 1}})) << line_with_rows("fixed", counts(n, {{0, 2}})); }
+    const auto groups = read_sweeps({out});
+    ASSERT_EQ(groups.size(), 1u);
+    EXPECT_EQ(groups[0].missions_with_rows, 2);
+    ASSERT_EQ(groups[0].missions_fired.size(), n);
+    EXPECT_EQ(groups[0].missions_fired[0], 2);
+    EXPECT_EQ(groups[0].missions_fired[n - 1], 1);
+    const std::string text = format_row_coverage(groups[0]);
+    const auto named = [&](std::size_t i) {
+        const auto& row = graph.rows[i];
+        return graph.states[static_cast<std::size_t>(row.source)].path + " -> " +
+               graph.states[static_cast<std::size_t>(row.target)].path + " [" + row.guard + "]";
+    };
+    EXPECT_NE(text.find("rows fired (missions of 2):\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("      0      2  " + named(0) + "\n"), std::string::npos) << text;
+    EXPECT_NE(text.find(std::to_string(n - 1) + "      1  " + named(n - 1) + "\n"), std::string::npos) << text;
+    std::string never = "rows no mission fired: 1";
+    for (std::size_t i = 2; i + 1 < n; ++i) never += ", " + std::to_string(i);
+    EXPECT_NE(text.find("  " + never + "\n"), std::string::npos) << text;
+    EXPECT_NE(format_sweeps(groups).find(text), std::string::npos) << "forager report prints it";
+    // Every row fired once: said so. Lines from before row coverage: said so.
+    std::vector<std::pair<std::size_t, int>> all;
+    for (std::size_t i = 0; i < n; ++i) all.push_back({i, 1});
+    { std::ofstream(out) << line_with_rows("fixed", counts(n, all)); }
+    EXPECT_NE(format_row_coverage(read_sweeps({out})[0]).find("  every row fired\n"), std::string::npos);
+    { std::ofstream(out) << line_with_rows("fixed", ""); }
+    EXPECT_EQ(format_row_coverage(read_sweeps({out})[0]), "  rows: no per-row counts in these lines\n");
+    std::remove(out.c_str());
+}
+
+TEST(SweepReport, SweepLinesCarryRowCountsAndMargins) {
+    const std::string out = temp_path("real-rows.jsonl");
+    std::remove(out.c_str());
+    SweepOptions o;
+    o.first_seed = 1;
+    o.last_seed = 2;
+    o.duration_s = 60;
+    o.out = out;
+    const std::atomic<bool> stop{false};
+    ASSERT_EQ(run_sweep(o, stop, nullptr), 2u);
+    const auto groups = read_sweeps({out});
+    ASSERT_EQ(groups.size(), 1u);
+    EXPECT_EQ(groups[0].missions_with_rows, 2);
+    EXPECT_EQ(groups[0].missions_fired.size(), forager::make_chart("fixed")->graph().rows.size());
+    int fired = 0;
+    for (int m : groups[0].missions_fired) fired += m;
+    EXPECT_GT(fired, 10); // a minute of searching, grasping and turning
+    const std::string text = slurp(out);
+    EXPECT_NE(text.find("\"margins\":{\"battery-home\":"), std::string::npos) << text.substr(0, 300);
     std::remove(out.c_str());
 }
