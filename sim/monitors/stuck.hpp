@@ -30,12 +30,11 @@ namespace forager::sim {
 enum class Confinement : std::uint8_t { None, InPlace, AtHome };
 Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
 
-// The longest confined tail of the samples: from when (the time of its first
-// sample), and in which shape (None, and the last sample's time, when even
-// that one is not at home: a single sample is always "in place").
+// The longest confined tail of the samples (at least the last one: a single
+// sample is always in place); AtHome when that shape's tail is as long.
 struct Confined {
-    double since = 0;
-    Confinement shape = Confinement::None;
+    double since = 0;                      // the time of the tail's first sample
+    Confinement shape = Confinement::None; // InPlace or AtHome (None: no samples)
 };
 Confined confined_tail(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius);
 
