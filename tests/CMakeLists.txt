@@ -30,6 +30,7 @@ add_executable(forager_sim_tests sim_world_test.cpp sim_scenario_test.cpp sim_sw
   sim_faults_test.cpp sim_space_test.cpp)
 target_compile_definitions(forager_sim_tests PRIVATE FORAGER_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(forager_sim_tests PRIVATE forager_sim GTest::gtest_main forager_warnings)
+target_sources(forager_sim_tests PRIVATE sim_margins_test.cpp)
 gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
 
 # SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
