@@ -31,6 +31,7 @@ add_subdirectory(src)
 add_subdirectory(statecharts)
 add_subdirectory(verify)
 add_subdirectory(sim)
+add_subdirectory(falsify)
 
 add_subdirectory(bench)
 # forager-ev3 for the brick, cross-built beside the host tools.

@@ -7,7 +7,8 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(forager_scenario STATIC
   arena.cpp
   scenario.cpp
-  space.cpp)
+  space.cpp
+  scenario_writer.cpp)
 target_include_directories(forager_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 # Header-only use of core (Params, Rng); the link puts src/ on the include path.
 target_link_libraries(forager_scenario PUBLIC forager_core PRIVATE tomlplusplus::tomlplusplus forager_warnings)

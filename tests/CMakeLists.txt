@@ -33,6 +33,16 @@ target_link_libraries(forager_sim_tests PRIVATE forager_sim GTest::gtest_main fo
 target_sources(forager_sim_tests PRIVATE sim_margins_test.cpp)
 gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
 
+# forager falsify's parts (missions in small spaces: a few seconds).
+add_executable(forager_falsify_tests falsify_test.cpp)
+target_link_libraries(forager_falsify_tests PRIVATE forager_falsify GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_falsify_tests DISCOVERY_TIMEOUT 60)
+# The regression corpus: every scenario falsify found and we kept, replayed
+# against the verdict in its header; a changed verdict fails, naming the file.
+add_test(NAME falsify.corpus COMMAND forager falsify --replay ${PROJECT_SOURCE_DIR}/scenarios/found --jobs 2)
+# forager falsify as a user meets it: bad spaces, the files it writes, --replay.
+add_test(NAME falsify.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/falsify/falsify_cli_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR})
+
 # SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
 add_executable(forager_spin_tests spin_crosscheck_test.cpp)
 target_link_libraries(forager_spin_tests PRIVATE forager_mutants forager_verify forager_charts GTest::gtest_main forager_warnings)
@@ -55,7 +65,7 @@ set_tests_properties(replay.page PROPERTIES LABELS chromium TIMEOUT 600)
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layers.selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_selftest.sh)
 
-# Every function in src/, statecharts/, verify/ and sim/ at most 60 lines (Universal Ctags).
+# Every function in src/, statecharts/, verify/, sim/ and falsify/ at most 60 lines (Universal Ctags).
 add_test(NAME style.function_length COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/function_length_test.sh ${PROJECT_SOURCE_DIR})
 
 # Refactors keep behaviour byte-identical: every output of tests/identical/outputs.sh

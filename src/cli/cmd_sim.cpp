@@ -45,6 +45,7 @@ Run add_sim(CLI::App& app) {
         sim::Scenario sc = o->scenario.empty() ? sim::default_scenario(o->seed)
                                                      : sim::load_scenario(o->scenario, seed_override);
         if (duration->count() == 0) o->mission.duration_s = sc.duration_s;
+        o->mission.faults = faults_over_scenario(*cmd, sc.faults, o->mission.faults);
         if (o->wander) sc.params.wander = *o->wander;
         if (o->exit) sc.params.exit_home = *o->exit;
         if (!o->svg.empty() || !o->html.empty()) o->mission.record_every_s = 0.1;

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "options/numeric.hpp"
 #include "options/strategy.hpp"
+#include "sim/scenario.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"
 
@@ -74,6 +75,7 @@ Run add_sweep(CLI::App& app) {
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
         if (cmd->count("--jobs") == 0) o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        if (!o->scenario.empty()) o->faults = faults_over_scenario(*cmd, sim::load_scenario(o->scenario).faults, o->faults);
         g_stop.store(false);
         auto* previous = std::signal(SIGINT, on_sigint);
         const bool tty = isatty(STDERR_FILENO) != 0;

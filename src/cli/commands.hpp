@@ -28,6 +28,8 @@ namespace forager::sim { struct Faults; }
 namespace forager::cli {
 // Fault injection options shared by sim and sweep: --noise, --drop, --touch-stuck, --imbalance, --battery.
 void add_fault_options(CLI::App& app, sim::Faults& faults);
+// The scenario's [faults], with each fault option given on `app`'s command line in its field's place.
+sim::Faults faults_over_scenario(const CLI::App& app, const sim::Faults& scenario, const sim::Faults& given);
 // A scenario's [faults] with each fault option given on `app`'s command line
 // (add_fault_options wrote it into `given`) in place of that field.
 sim::Faults faults_over_scenario(const CLI::App& app, const sim::Faults& scenario, const sim::Faults& given);
@@ -39,5 +41,6 @@ Run add_sim(CLI::App& app);
 Run add_sweep(CLI::App& app);
 Run add_replay(CLI::App& app);
 Run add_report(CLI::App& app);
+Run add_falsify(CLI::App& app);
 
 } // namespace forager::cli

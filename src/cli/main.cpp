@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
         forager::cli::add_sweep(app),
         forager::cli::add_replay(app),
         forager::cli::add_report(app),
+        forager::cli::add_falsify(app),
     };
     try {
         app.parse(argc, argv);

@@ -15,15 +15,16 @@ src/options     core options
 statecharts     core statecharts
 verify          core verify
 sim             core statecharts sim
-src/cli         core options statecharts verify sim cli
+falsify         core statecharts verify sim falsify
+src/cli         core options statecharts verify sim falsify cli
 src/ev3         core options statecharts ev3
-bench           core options statecharts verify sim ev3 bench
-tests           core options statecharts verify sim cli ev3 tests
+bench           core options statecharts verify sim falsify ev3 bench
+tests           core options statecharts verify sim falsify cli ev3 tests
 '
 # An include's first component -> the folder it lives in.
 # "src/..." is no layer: include by layer (core/..., cli/...), never by path.
 declare -A home=([core]=src/core [options]=src/options [statecharts]=statecharts [verify]=verify
-                 [sim]=sim [cli]=src/cli [ev3]=src/ev3 [bench]=bench [tests]=tests [src]=src)
+                 [sim]=sim [falsify]=falsify [cli]=src/cli [ev3]=src/ev3 [bench]=bench [tests]=tests [src]=src)
 
 broken=0
 # Every source file belongs to a folder the rules name.
@@ -49,7 +50,7 @@ while read -r folder allowed; do
     [ "$first" != "$target" ] || continue # a file beside this one, or a library's
     [ -n "${home[$first]:-}" ] || continue # a third-party header (boost/..., box2d/...)
     if [[ " $allowed " != *" $first "* ]]; then
-      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts < verify | sim < cli | ev3 | bench (docs/architecture.md)"
+      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts < verify | sim < falsify < cli | ev3 | bench (docs/architecture.md)"
       broken=1
     fi
   done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include' --include='*.hpp' --include='*.cpp' --include='*.h' "$folder" || true)

@@ -1,0 +1,167 @@
+#include "falsify/falsify.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "falsify/artifacts.hpp"
+#include "falsify/parallel.hpp"
+#include "sim/monitors/stuck.hpp"
+#include "sim/sweep_report.hpp"
+#include "statecharts/charts.hpp"
+
+namespace forager::falsify {
+namespace {
+// Reruns of a scenario use seeds drawn from its own, never the same one.
+std::uint64_t rerun_seed(std::uint64_t seed, int k) {
+    return 1 + (seed * 1000003ULL + static_cast<std::uint64_t>(k)) % 999999999ULL;
+}
+
+// How often the shrunk scenario fails the same property under other noise seeds.
+void measure_flakiness(const FalsifyOptions& opt, const RunSettings& rs, Reported& r) {
+    std::vector<char> failed(static_cast<std::size_t>(opt.flaky_seeds), 0);
+    parallel_for(failed.size(), opt.jobs, [&](std::size_t k) {
+        const std::string seed = std::to_string(rerun_seed(r.found.candidate.seed, static_cast<int>(k) + 1));
+        failed[k] = fails(evaluate(with_top_level(r.shrunk.text, "seed", seed), opt.space, rs), rs, r.found.property) ? 1 : 0;
+    });
+    r.flaky_runs = opt.flaky_seeds;
+    r.flaky_failed = 0;
+    for (char f : failed) r.flaky_failed += f;
+}
+
+// The window before the failure the checker's replay looks at: a stuck robot's
+// detector window (scaled with the arena as the monitor scales it), else 5 s.
+std::size_t window_ticks(const std::string& property, const sim::Scenario& sc) {
+    const sim::MissionOptions mo;
+    const double seconds = property == "no-stuck" ? mo.stuck_window_s * sim::arena_scale(sc.arena) : 5.0;
+    return static_cast<std::size_t>(seconds / mo.control_dt);
+}
+
+// Replays the shrunk mission's predicates through the checker's model of the chart.
+void classify(const verify::AbstractModel& model, const FalsifyOptions& opt, const RunSettings& rs, Reported& r) {
+    if (rs.properties[static_cast<std::size_t>(r.found.property)].row >= 0) {
+        r.verdict.summary = "a coverage goal, not a failure";
+        return;
+    }
+    sim::MissionOptions extra;
+    extra.keep_predicates = true;
+    const Outcome o = evaluate(r.shrunk.text, opt.space, rs, &extra);
+    const sim::Margin* m = o.result.margin(r.property);
+    const sim::Scenario sc = sim::parse_scenario(r.shrunk.text, opt.space);
+    const auto tick = static_cast<std::size_t>(std::llround(m->t / extra.control_dt));
+    const std::size_t at = std::min(tick, o.result.predicates.empty() ? 0 : o.result.predicates.size() - 1);
+    r.verdict = model.classify(o.result.predicates, at, window_ticks(r.property, sc), r.property);
+}
+
+// Which trials of 1..trials this shard runs.
+std::vector<int> shard_trials(const FalsifyOptions& opt) {
+    if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
+        throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
+    std::vector<int> out;
+    for (int t = opt.shard_index; t <= opt.trials; t += opt.shard_count) out.push_back(t);
+    return out;
+}
+
+// The violations a trial reports: its first, or with --all the first of each property.
+std::vector<const Found*> reported_of(const TrialResult& tr) {
+    std::vector<const Found*> out;
+    std::set<int> properties;
+    for (const auto& f : tr.found)
+        if (properties.insert(f.property).second) out.push_back(&f);
+    return out;
+}
+
+std::string file_stem(int number, const std::string& property) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%03d-", number);
+    std::string name = buf + property;
+    for (auto& ch : name)
+        if (ch == ':') ch = '-';
+    return name;
+}
+} // namespace
+
+FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(const Progress&)>& progress) {
+    const sim::Space space = sim::load_space(opt.space);
+    const auto chart = make_chart(opt.chart, ExitMode::BackoffTurn);
+    RunSettings rs{opt.chart, parse_properties(opt.properties, chart->graph()), &chart->graph()};
+    const std::vector<int> trials = shard_trials(opt);
+    const verify::AbstractModel model(*chart);
+    std::filesystem::create_directories(opt.out);
+
+    FalsifyResult res;
+    Progress p{0, trials.size() * opt.methods.size(), 0, opt.budget, "search"};
+    for (std::size_t mi = 0; mi < opt.methods.size(); ++mi) {
+        for (int t : trials) {
+            // Search.
+            TrialSettings ts{opt.methods[mi], t, opt.seed, opt.budget, opt.all, opt.jobs, opt.duration_s};
+            auto on_batch = [&](int sims) {
+                p.simulations = sims;
+                p.stage = "search";
+                if (progress) progress(p);
+            };
+            res.trials.push_back(run_trial(space, rs, ts, on_batch));
+            // Shrink, rerun, classify and write each violation it reports.
+            for (const Found* f : reported_of(res.trials.back())) {
+                Reported r;
+                r.number = static_cast<int>(mi) * opt.trials + t;
+                r.method = opt.methods[mi];
+                r.trial = t;
+                r.found = *f;
+                r.property = rs.properties[static_cast<std::size_t>(f->property)].name;
+                r.file = file_stem(r.number, r.property);
+                p.stage = "shrink";
+                if (progress) progress(p);
+                r.shrunk = shrink(space, rs, r.found, opt.duration_s, opt.shrink_budget);
+                r.margin = property_detail(rs.properties[static_cast<std::size_t>(f->property)], r.shrunk.outcome.result, *rs.graph);
+                measure_flakiness(opt, rs, r);
+                classify(model, opt, rs, r);
+                write_failure(opt, rs, r);
+                res.failures.push_back(std::move(r));
+            }
+            ++p.trials_done;
+        }
+    }
+    write_results(opt, res);
+    return res;
+}
+
+std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
+    std::ostringstream o;
+    char buf[256];
+    o << "forager falsify: chart " << opt.chart << ", space " << opt.space << ", property " << opt.properties << ", budget "
+      << opt.budget << " simulations per trial, seed " << opt.seed << "\n";
+    o << "method    falsified  rate   95% CI      mean sims to 1st  missions s  search %\n";
+    for (Method m : opt.methods) {
+        int n = 0, k = 0;
+        double sims = 0, wall = 0, search = 0;
+        for (const auto& t : r.trials) {
+            if (t.settings.method != m) continue;
+            ++n;
+            wall += t.wall_s;
+            search += t.search_s;
+            if (t.falsified()) ++k, sims += t.found.front().simulation;
+        }
+        const auto [lo, hi] = sim::wilson95(k, n);
+        char mean[32] = "-";
+        if (k > 0) std::snprintf(mean, sizeof mean, "%.1f", sims / k);
+        std::snprintf(buf, sizeof buf, "%-9s %4d/%-4d  %4.0f%%  %3.0f-%3.0f%%    %-16s  %10.1f  %7.2f\n", method_name(m), k, n,
+                      n ? 100.0 * k / n : 0.0, 100 * lo, 100 * hi, mean, wall - search, wall > 0 ? 100 * search / wall : 0.0);
+        o << buf;
+    }
+    o << "(mean simulations over the falsified trials; search %: the share of the trials' wall time not spent in missions)\n";
+    for (const auto& f : r.failures) {
+        const auto [lo, hi] = sim::wilson95(f.flaky_failed, f.flaky_runs);
+        const std::string cls = std::string(verify::class_name(f.verdict.cls)) + (f.verdict.check.empty() ? "" : " (" + f.verdict.check + ")");
+        std::snprintf(buf, sizeof buf, "%s.toml  %s trial %d, simulation %d: margin %.3f, %s; fails under %d/%d other seeds (%.0f-%.0f%%); %s\n",
+                      f.file.c_str(), method_name(f.method), f.trial, f.found.simulation, f.margin.value, cls.c_str(),
+                      f.flaky_failed, f.flaky_runs, 100 * lo, 100 * hi, f.shrunk.status());
+        o << buf;
+    }
+    return o.str();
+}
+
+} // namespace forager::falsify

@@ -1,0 +1,67 @@
+#pragma once
+// forager falsify: search a space of worlds for missions that violate a
+// property, shrink each violation to a small scenario, measure how flaky it
+// is and tell a chart-logic failure from a physical one (docs/falsify.md).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "falsify/shrink.hpp"
+#include "falsify/trial.hpp"
+#include "verify/abstract_run.hpp"
+
+namespace forager::falsify {
+
+struct FalsifyOptions {
+    std::string chart = "fixed";
+    std::string space;                 // the space file
+    std::string properties;            // "inside" or "inside,no-stuck" or "cover:12"
+    int budget = 100;                  // simulations per trial
+    double duration_s = 0;             // > 0: every mission this long; else the space's
+    std::vector<Method> methods{Method::Corners, Method::Uniform, Method::Cem};
+    int trials = 1;                    // per method
+    int jobs = 1;                      // missions in parallel
+    int shard_index = 1, shard_count = 1; // run trials I, I + N, ... of 1..trials
+    std::uint64_t seed = 1;
+    bool all = false;                  // go on after a trial's first violation
+    int flaky_seeds = 20;              // noise seeds the shrunk scenario is rerun under
+    int shrink_budget = 150;           // missions per shrinking
+    std::string out;                   // the folder written
+    std::string command;               // the command line, for the files' headers
+};
+
+// One violation, shrunk, measured and classified.
+struct Reported {
+    int number = 0;             // NNN in the file names, from 1
+    Method method = Method::Cem;
+    int trial = 0;
+    Found found;
+    Shrunk shrunk;
+    int flaky_failed = 0, flaky_runs = 0; // reruns under other noise seeds that fail the same property
+    sim::Margin margin;         // the property's margin in the shrunk scenario
+    verify::AbstractVerdict verdict;
+    std::string property;       // its name
+    std::string file;           // "001-inside" (the folder's NNN-PROPERTY.toml, .csv, .svg)
+};
+
+struct FalsifyResult {
+    std::vector<TrialResult> trials; // this shard's, method by method
+    std::vector<Reported> failures;  // the first of each trial (with --all: of each property in each trial)
+};
+
+struct Progress {
+    std::size_t trials_done = 0, trials_total = 0;
+    int simulations = 0; // in the running trial
+    int budget = 0;
+    const char* stage = ""; // "search", "shrink", ...
+};
+
+// Throws sim::ScenarioError for a bad space file, std::invalid_argument for a bad option.
+FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(const Progress&)>& progress = nullptr);
+
+// The trials' table, method by method: falsified k/n with Wilson's 95% interval,
+// mean simulations to the first violation, wall time and the search's share of it.
+std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r);
+
+} // namespace forager::falsify

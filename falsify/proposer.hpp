@@ -1,0 +1,57 @@
+#pragma once
+// Where a falsification trial looks next: points of the unit box [0, 1]^d
+// (one coordinate per dimension of the space), proposed in batches so a batch
+// runs in parallel, and told their scores (a mission's least margin: lower is
+// closer to a violation) so the next batch can learn from them.
+//   corners  FalCAuN's order: the box's extreme corners first (all low, all
+//            high, each dimension alone high, each alone low), then uniform.
+//   uniform  independent uniform points: the baseline every falsifier reports.
+//   cem      the cross-entropy method: a Gaussian per coordinate, refitted
+//            to the best fifth of each generation (docs/falsify.md, Methods).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/rng.hpp"
+
+namespace forager::falsify {
+
+enum class Method { Corners, Uniform, Cem };
+const char* method_name(Method m);
+std::optional<Method> method_from(const std::string& name);
+
+using Point = std::vector<double>; // in [0, 1]^d
+
+struct CemSettings {
+    std::size_t population = 16; // points per generation
+    double elite = 0.2;          // the share of a generation the model is refitted to
+    double smoothing = 0.7;      // new model = smoothing * elite fit + (1 - smoothing) * old
+    double min_sd = 0.05;        // keeps a little exploration in every coordinate
+};
+
+class Proposer {
+public:
+    Proposer(Method method, std::size_t dims, Rng rng, CemSettings cem = {});
+    // The next points to run, at most `room` of them (room > 0).
+    std::vector<Point> next(std::size_t room);
+    // Their scores, in the order proposed.
+    void tell(const std::vector<Point>& points, const std::vector<double>& scores);
+
+    Rng& rng() { return rng_; } // also draws each point's noise seed, in proposal order
+
+private:
+    Point uniform_point();
+    Point corner(std::size_t k) const; // the k-th structured corner
+    Point gaussian_point();
+
+    Method method_;
+    std::size_t dims_;
+    Rng rng_;
+    CemSettings cem_;
+    std::size_t proposed_ = 0;     // points proposed so far
+    std::vector<double> mean_, sd_; // cem: the sampling model
+    int generation_ = 0;           // cem: generations told
+};
+
+} // namespace forager::falsify

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# forager falsify as a user meets it: a malformed space exits 2 with
+# file:line:col and writes nothing; a search writes scenarios that forager sim
+# replays with the same margin; --replay says which still fail.
+#   tests/falsify/falsify_cli_test.sh FORAGER SOURCE_ROOT
+set -u
+forager=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# refused FILE PATTERN: falsify on space FILE exits 2, one line matching PATTERN, no output folder.
+refused() {
+  timeout 60 "$forager" falsify --chart paper --space "$1" --property inside --budget 4 --out "$tmp/out" >"$tmp/stdout" 2>"$tmp/err"
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "space $1: exited $rc, want 2: $(cat "$tmp/err")"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "space $1: stderr is not one line: $(cat "$tmp/err")"
+  grep -qE "$2" "$tmp/err" || fail "space $1: '$(cat "$tmp/err")' does not match '$2'"
+  [ ! -e "$tmp/out" ] || fail "space $1: wrote $tmp/out"
+}
+printf '[arena]\nwidth_cm = [240, 120]\n' >"$tmp/minmax.toml"
+refused "$tmp/minmax.toml" "^forager: error: $tmp/minmax.toml:2:12: .*240.*120"
+printf '[arena]\nwidth_cm = []\n' >"$tmp/empty.toml"
+refused "$tmp/empty.toml" "^forager: error: $tmp/empty.toml:2:12: .*empty"
+printf '[arena]\nwidht_cm = [120, 240]\n' >"$tmp/unknown.toml"
+refused "$tmp/unknown.toml" "^forager: error: $tmp/unknown.toml:2:1: unknown key 'arena.widht_cm'"
+printf '[arena]\nwidth_cm = [120, 240\n' >"$tmp/syntax.toml"
+refused "$tmp/syntax.toml" "^forager: error: $tmp/syntax.toml:[0-9]+:[0-9]+: "
+# A bad property is refused before any mission, too.
+timeout 60 "$forager" falsify --chart paper --space "$root/spaces/paper-family.toml" --property insde --budget 4 --out "$tmp/out" 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "unknown property 'insde'" "$tmp/err" && [ ! -e "$tmp/out" ] || fail "bad property: $(cat "$tmp/err")"
+
+# A search that finds the paper's escape: exit 1 (a finding), its files, and sim replays it.
+cat >"$tmp/near-line.toml" <<'TOML'
+duration_s = 60
+[arena]
+random_objects = [0, 3]
+[[obstacle]]
+x_cm = -20
+y_cm = [-30, -20]
+width_cm = 20
+depth_cm = 20
+height_cm = 10
+[robot]
+x_cm = -20
+y_cm = [-50, -44]
+heading_deg = [80, 100]
+TOML
+"$forager" falsify --chart paper --space "$tmp/near-line.toml" --property inside --method uniform --trials 2 --budget 10 \
+  --flaky 3 --shrink-budget 20 --jobs 2 --out "$tmp/f" >"$tmp/summary" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] || fail "falsify exited $rc, want 1 (violations found): $(cat "$tmp/err")"
+grep -qE '^uniform +2/2 ' "$tmp/summary" || fail "summary: $(cat "$tmp/summary")"
+for f in 001-inside.toml 001-inside.csv 001-inside.svg 002-inside.toml results.csv summary.txt; do
+  [ -s "$tmp/f/$f" ] || fail "falsify did not write $f"
+done
+head -1 "$tmp/f/results.csv" | grep -qx 'system,property,simulations,time,falsified,input,method,trial,seed' || fail "results.csv header"
+[ "$(grep -c ',yes,' "$tmp/f/results.csv")" -eq 2 ] || fail "results.csv: $(cat "$tmp/f/results.csv")"
+margin=$(sed -n 's/^# margin = \([-0-9.]*\) .*/\1/p' "$tmp/f/001-inside.toml")
+"$forager" sim --chart paper --scenario "$tmp/f/001-inside.toml" >"$tmp/sim" || fail "sim --scenario failed"
+grep -q 'escaped at' "$tmp/sim" || fail "the replay does not escape: $(cat "$tmp/sim")"
+grep -q "inside=$(printf '%.3f' "$margin")" "$tmp/sim" || fail "the replay's margin differs from $margin: $(grep margins "$tmp/sim")"
+ls "$tmp/f" | grep -q '\.tmp$' && fail "temporary file left behind"
+
+# --replay: both still fail (exit 0); an expectation flipped is named (exit 1).
+"$forager" falsify --replay "$tmp/f" >"$tmp/replay" || fail "replay: $(cat "$tmp/replay")"
+grep -q '2 of 2 as expected' "$tmp/replay" || fail "replay: $(cat "$tmp/replay")"
+sed -i 's/^# expected = fails/# expected = holds/' "$tmp/f/002-inside.toml"
+"$forager" falsify --replay "$tmp/f" >"$tmp/replay"
+[ $? -eq 1 ] || fail "a changed verdict did not fail the replay"
+grep -q '002-inside.toml: .*VERDICT CHANGED' "$tmp/replay" || fail "the changed file is not named: $(cat "$tmp/replay")"
+echo "falsify.cli: ok"

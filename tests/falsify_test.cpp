@@ -1,0 +1,178 @@
+// forager falsify's parts: the proposers, properties, a trial's determinism,
+// shrinking and the files it writes (docs/falsify.md).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "falsify/artifacts.hpp"
+#include "falsify/falsify.hpp"
+#include "falsify/replay.hpp"
+#include "sim/scenario_writer.hpp"
+#include "statecharts/charts.hpp"
+
+using namespace forager;
+using namespace forager::falsify;
+
+namespace {
+// The paper's obstacle near the line (scenarios/obstacle-near-line.toml) with ranges around it.
+constexpr const char* kNearLine = R"(seed = 1
+duration_s = 30
+[arena]
+random_objects = [0, 3]
+[[obstacle]]
+x_cm = -20
+y_cm = [-30, -20]
+width_cm = 20
+depth_cm = 20
+height_cm = 10
+[robot]
+x_cm = -20
+y_cm = [-50, -44]
+heading_deg = [80, 100]
+)";
+
+struct Fixture {
+    sim::Space space = sim::parse_space(kNearLine, "near-line.toml");
+    std::unique_ptr<Chart> chart;
+    RunSettings rs;
+    explicit Fixture(const std::string& chart_name, const std::string& property = "inside")
+        : chart(make_chart(chart_name, ExitMode::BackoffTurn)), rs{chart_name, parse_properties(property, chart->graph()), &chart->graph()} {}
+};
+
+std::string temp_dir(const std::string& name) {
+    const auto p = std::filesystem::temp_directory_path() / ("forager-falsify-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(p);
+    return p.string();
+}
+} // namespace
+
+TEST(Proposer, CornersComeFirstInFalCAuNsOrder) {
+    Proposer p(Method::Corners, 2, Rng::seeded(1, 1));
+    const auto b = p.next(6);
+    ASSERT_EQ(b.size(), 6u);
+    EXPECT_EQ(b[0], (Point{0, 0}));
+    EXPECT_EQ(b[1], (Point{1, 1}));
+    EXPECT_EQ(b[2], (Point{1, 0}));
+    EXPECT_EQ(b[3], (Point{0, 1}));
+    EXPECT_EQ(b[4], (Point{0, 1}));
+    EXPECT_EQ(b[5], (Point{1, 0}));
+    const auto then = p.next(2); // then uniform
+    for (double x : then[0]) EXPECT_TRUE(x >= 0 && x < 1);
+}
+
+TEST(Proposer, CrossEntropyConcentratesOnTheLowScores) {
+    // Score: distance from 0.8 in the first coordinate; the second is irrelevant.
+    Proposer p(Method::Cem, 2, Rng::seeded(7, 1), CemSettings{20, 0.2, 0.7, 0.02});
+    std::vector<Point> last;
+    for (int gen = 0; gen < 12; ++gen) {
+        last = p.next(20);
+        std::vector<double> scores;
+        for (const auto& x : last) scores.push_back(std::abs(x[0] - 0.8));
+        p.tell(last, scores);
+    }
+    double mean = 0;
+    for (const auto& x : last) mean += x[0] / static_cast<double>(last.size());
+    EXPECT_NEAR(mean, 0.8, 0.05);
+    Proposer u(Method::Uniform, 2, Rng::seeded(7, 1));
+    double umean = 0;
+    for (const auto& x : u.next(8)) umean += x[0] / 8;
+    EXPECT_GT(std::abs(umean - 0.8), 0.1); // uniform does not learn
+}
+
+TEST(Candidate, TopLevelKeysAreReplacedBeforeTheFirstTableOrAdded) {
+    EXPECT_EQ(with_top_level("seed = 1\n[robot]\nseed = 3\n", "seed", "9"), "seed = 9\n[robot]\nseed = 3\n");
+    EXPECT_EQ(with_top_level("[arena]\nwidth_cm = 1\n", "duration_s", "5"), "duration_s = 5\n[arena]\nwidth_cm = 1\n");
+    EXPECT_EQ(with_top_level("seeds = 1\n", "seed", "2"), "seed = 2\nseeds = 1\n");
+}
+
+TEST(Property, UnknownPropertiesAndRowsAreRefusedByName) {
+    const auto chart = make_chart("fixed", ExitMode::BackoffTurn);
+    EXPECT_EQ(parse_properties("inside,no-stuck", chart->graph()).size(), 2u);
+    EXPECT_EQ(parse_properties("cover:3", chart->graph())[0].row, 3);
+    try {
+        parse_properties("insid", chart->graph());
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown property 'insid'"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(parse_properties("cover:9999", chart->graph()), std::invalid_argument);
+    EXPECT_THROW(parse_properties("cover:x", chart->graph()), std::invalid_argument);
+}
+
+TEST(Trial, PaperLeavesTheAreaAndTheTrialIsTheSameOnAnyNumberOfThreads) {
+    Fixture f("paper");
+    TrialSettings ts{Method::Uniform, 3, 11, 16, false, 1, 0};
+    const TrialResult one = run_trial(f.space, f.rs, ts);
+    ts.jobs = 2;
+    const TrialResult two = run_trial(f.space, f.rs, ts);
+    ASSERT_TRUE(one.falsified());
+    EXPECT_EQ(one.simulations, two.simulations);
+    EXPECT_EQ(one.found[0].candidate.text, two.found[0].candidate.text);
+    EXPECT_EQ(one.found[0].margin, two.found[0].margin);
+    ts.trial = 4; // another trial, another stream
+    EXPECT_NE(run_trial(f.space, f.rs, ts).found.at(0).candidate.text, one.found[0].candidate.text);
+}
+
+TEST(Shrink, KeepsTheFailureAndListsASmallerLayout) {
+    Fixture f("paper");
+    const TrialResult tr = run_trial(f.space, f.rs, TrialSettings{Method::Uniform, 1, 5, 16, false, 2, 0});
+    ASSERT_TRUE(tr.falsified());
+    const Shrunk s = shrink(f.space, f.rs, tr.found[0], 0, 60);
+    EXPECT_TRUE(fails(evaluate(s.text, "shrunk", f.rs), f.rs, 0));
+    ASSERT_TRUE(s.listed);
+    const sim::Scenario sc = sim::parse_scenario(s.text, "shrunk");
+    // One object is left: without any, every object is home at once and the mission ends.
+    EXPECT_EQ(sc.arena.objects.size(), 1u) << s.text;
+    EXPECT_TRUE(s.minimal);
+    EXPECT_LE(sc.arena.obstacles.size(), 1u);
+    EXPECT_EQ(sc.arena.robot_start.x * 10, std::round(sc.arena.robot_start.x * 10)); // whole centimetres
+}
+
+TEST(ScenarioWriter, WritesAWorldThatReadsBackTheSame) {
+    const sim::Scenario sc = sim::default_scenario(42);
+    const std::string text = sim::write_scenario(sc);
+    const sim::Scenario back = sim::parse_scenario(text, "written");
+    ASSERT_EQ(back.arena.objects.size(), sc.arena.objects.size());
+    for (std::size_t i = 0; i < sc.arena.objects.size(); ++i) EXPECT_EQ(back.arena.objects[i].x, sc.arena.objects[i].x);
+    EXPECT_EQ(back.arena.robot_heading, sc.arena.robot_heading);
+    EXPECT_EQ(back.arena.hive.center.x, sc.arena.hive.center.x);
+    EXPECT_EQ(back.params.seed, 42u);
+    EXPECT_EQ(sim::write_scenario(back), text); // a fixed point
+}
+
+TEST(Artifacts, TheWrittenScenarioReplaysWithTheSameMarginAndTheReplayNamesAChangedVerdict) {
+    FalsifyOptions opt;
+    opt.chart = "paper";
+    opt.out = temp_dir("artifacts");
+    const std::string space_file = opt.out + "-space.toml";
+    std::ofstream(space_file) << kNearLine;
+    opt.space = space_file;
+    opt.properties = "inside";
+    opt.budget = 16;
+    opt.methods = {Method::Uniform};
+    opt.flaky_seeds = 4;
+    opt.shrink_budget = 30;
+    opt.jobs = 2;
+    const FalsifyResult r = run_falsify(opt);
+    ASSERT_EQ(r.failures.size(), 1u);
+    const auto replayed = replay_scenarios(opt.out, 2);
+    ASSERT_EQ(replayed.size(), 1u);
+    EXPECT_TRUE(replayed[0].fails);
+    EXPECT_EQ(replayed[0].margin, r.failures[0].margin.value);
+    for (const char* ext : {".csv", ".svg"}) EXPECT_TRUE(std::filesystem::exists(opt.out + "/" + r.failures[0].file + ext)) << ext;
+    // The same file expected to hold: the replay says its verdict changed.
+    std::ifstream in(opt.out + "/" + r.failures[0].file + ".toml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string flipped = text.str();
+    flipped.replace(flipped.find("# expected = fails"), 18, "# expected = holds");
+    std::ofstream(opt.out + "/" + r.failures[0].file + ".toml") << flipped;
+    EXPECT_FALSE(replay_scenarios(opt.out, 1)[0].as_expected());
+    EXPECT_NE(format_replay(replay_scenarios(opt.out, 1)).find("VERDICT CHANGED"), std::string::npos);
+    std::filesystem::remove_all(opt.out);
+    std::filesystem::remove(space_file);
+}
