@@ -59,12 +59,8 @@ std::string scenario_file(const FalsifyOptions& opt, const Reported& r) {
     std::snprintf(buf, sizeof buf, "# margin = %.6f (at %.2f s, (%.2f, %.2f) dm: %s)\n", r.margin.value, r.margin.t, r.margin.x,
                   r.margin.y, r.margin.why.c_str());
     h << buf;
-    h << "# class = " << verify::class_name(r.verdict.cls) << (r.verdict.check.empty() ? "" : " (" + r.verdict.check + ")")
-      << ": " << r.verdict.summary << "\n";
-    const auto [lo, hi] = sim::wilson95(r.flaky_failed, r.flaky_runs);
-    std::snprintf(buf, sizeof buf, "# flakiness = fails under %d of %d other noise seeds (95%% CI %.0f-%.0f%%)\n", r.flaky_failed,
-                  r.flaky_runs, 100 * lo, 100 * hi);
-    h << buf;
+    h << "# class = " << class_text(r) << ": " << r.verdict.summary << "\n";
+    h << "# flakiness = " << flakiness_text(r) << "\n";
     h << "# expected = fails\n\n";
     return h.str() + r.shrunk.text;
 }

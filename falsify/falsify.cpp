@@ -9,7 +9,6 @@
 
 #include "falsify/artifacts.hpp"
 #include "falsify/parallel.hpp"
-#include "sim/monitors/stuck.hpp"
 #include "sim/sweep_report.hpp"
 #include "statecharts/charts.hpp"
 
@@ -32,12 +31,12 @@ void measure_flakiness(const FalsifyOptions& opt, const RunSettings& rs, Reporte
     for (char f : failed) r.flaky_failed += f;
 }
 
-// The window before the failure the checker's replay looks at: a stuck robot's
-// detector window (scaled with the arena as the monitor scales it), else 5 s.
-std::size_t window_ticks(const std::string& property, const sim::Scenario& sc) {
-    const sim::MissionOptions mo;
-    const double seconds = property == "no-stuck" ? mo.stuck_window_s * sim::arena_scale(sc.arena) : 5.0;
-    return static_cast<std::size_t>(seconds / mo.control_dt);
+// The window before the failure the checker's replay looks at: a stuck
+// robot's whole story (its confinement, or its loop since the first turn-back),
+// else the 5 s up to the moment it failed.
+std::size_t window_ticks(const sim::Margin& m, double control_dt) {
+    const double seconds = m.property == "no-stuck" ? m.t - m.since : 5.0;
+    return static_cast<std::size_t>(seconds / control_dt);
 }
 
 // Replays the shrunk mission's predicates through the checker's model of the chart.
@@ -50,10 +49,9 @@ void classify(const verify::AbstractModel& model, const FalsifyOptions& opt, con
     extra.keep_predicates = true;
     const Outcome o = evaluate(r.shrunk.text, opt.space, rs, &extra);
     const sim::Margin* m = o.result.margin(r.property);
-    const sim::Scenario sc = sim::parse_scenario(r.shrunk.text, opt.space);
     const auto tick = static_cast<std::size_t>(std::llround(m->t / extra.control_dt));
     const std::size_t at = std::min(tick, o.result.predicates.empty() ? 0 : o.result.predicates.size() - 1);
-    r.verdict = model.classify(o.result.predicates, at, window_ticks(r.property, sc), r.property);
+    r.verdict = model.classify(o.result.predicates, at, window_ticks(*m, extra.control_dt), r.property);
 }
 
 // Which trials of 1..trials this shard runs.
@@ -83,6 +81,20 @@ std::string file_stem(int number, const std::string& property) {
     return name;
 }
 } // namespace
+
+std::string class_text(const Reported& r) {
+    if (r.property.rfind("cover:", 0) == 0) return "coverage goal";
+    return std::string(verify::class_name(r.verdict.cls)) + (r.verdict.check.empty() ? "" : " (" + r.verdict.check + ")");
+}
+
+std::string flakiness_text(const Reported& r) {
+    if (r.flaky_runs == 0) return "not rerun under other seeds";
+    const auto [lo, hi] = sim::wilson95(r.flaky_failed, r.flaky_runs);
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "fails under %d of %d other noise seeds (95%% CI %.0f-%.0f%%)", r.flaky_failed, r.flaky_runs,
+                  100 * lo, 100 * hi);
+    return buf;
+}
 
 FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(const Progress&)>& progress) {
     const sim::Space space = sim::load_space(opt.space);
@@ -129,6 +141,29 @@ FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(co
     return res;
 }
 
+namespace {
+// For each cover:ROW property: in which trials the row fired, or that it did not within the budget.
+std::string coverage_lines(const FalsifyOptions& opt, const FalsifyResult& r) {
+    const auto chart = make_chart(opt.chart, ExitMode::BackoffTurn);
+    std::ostringstream o;
+    for (const auto& p : parse_properties(opt.properties, chart->graph())) {
+        if (p.row < 0) continue;
+        const auto& row = chart->graph().rows[static_cast<std::size_t>(p.row)];
+        o << p.name << " (" << chart->graph().states[static_cast<std::size_t>(row.source)].path << " --[" << row.guard << "]--> "
+          << chart->graph().states[static_cast<std::size_t>(row.target)].path << "): ";
+        int fired = 0;
+        std::string first;
+        for (const auto& f : r.failures)
+            if (f.property == p.name && ++fired == 1) first = f.file + ".toml";
+        if (fired > 0)
+            o << "fired in " << fired << " of " << r.trials.size() << " trials (first: " << first << ")\n";
+        else
+            o << "not reached within the budget (" << opt.budget << " simulations in each of " << r.trials.size() << " trials)\n";
+    }
+    return o.str();
+}
+} // namespace
+
 std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
     std::ostringstream o;
     char buf[256];
@@ -153,12 +188,11 @@ std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
         o << buf;
     }
     o << "(mean simulations over the falsified trials; search %: the share of the trials' wall time not spent in missions)\n";
+    o << coverage_lines(opt, r);
     for (const auto& f : r.failures) {
-        const auto [lo, hi] = sim::wilson95(f.flaky_failed, f.flaky_runs);
-        const std::string cls = std::string(verify::class_name(f.verdict.cls)) + (f.verdict.check.empty() ? "" : " (" + f.verdict.check + ")");
-        std::snprintf(buf, sizeof buf, "%s.toml  %s trial %d, simulation %d: margin %.3f, %s; fails under %d/%d other seeds (%.0f-%.0f%%); %s\n",
-                      f.file.c_str(), method_name(f.method), f.trial, f.found.simulation, f.margin.value, cls.c_str(),
-                      f.flaky_failed, f.flaky_runs, 100 * lo, 100 * hi, f.shrunk.status());
+        std::snprintf(buf, sizeof buf, "%s.toml  %s trial %d, simulation %d: margin %.3f, %s; %s; %s\n", f.file.c_str(),
+                      method_name(f.method), f.trial, f.found.simulation, f.margin.value, class_text(f).c_str(),
+                      flakiness_text(f).c_str(), f.shrunk.status());
         o << buf;
     }
     return o.str();

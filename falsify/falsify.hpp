@@ -45,6 +45,11 @@ struct Reported {
     std::string file;           // "001-inside" (the folder's NNN-PROPERTY.toml, .csv, .svg)
 };
 
+// "chart-logic (livelock)", "physical", or "coverage goal" for cover:ROW.
+std::string class_text(const Reported& r);
+// "fails under 3 of 20 other noise seeds (95% CI 5-36%)", "not rerun" when --flaky 0.
+std::string flakiness_text(const Reported& r);
+
 struct FalsifyResult {
     std::vector<TrialResult> trials; // this shard's, method by method
     std::vector<Reported> failures;  // the first of each trial (with --all: of each property in each trial)

@@ -53,17 +53,52 @@ bool toward_nominal(Shrinker& s, Candidate& c) {
 
 double whole(double v) { return std::round(v); }
 
-// Step 3's rounding: every length of the layout to whole centimetres (dm * 10), the heading to whole degrees.
-sim::Scenario rounded(sim::Scenario sc) {
-    auto cm = [](double& dm) { dm = whole(dm * 10) / 10; };
-    for (auto& b : sc.arena.obstacles) {
-        cm(b.center.x), cm(b.center.y), cm(b.half_w), cm(b.half_h);
+// Step 3's rounding, one group at a time: each length to whole centimetres
+// (dm * 10), the heading to whole degrees.
+void cm(double& dm) { dm = whole(dm * 10) / 10; }
+using Rounding = void (*)(sim::Scenario&);
+constexpr Rounding kRoundings[] = {
+    [](sim::Scenario& sc) { cm(sc.arena.width), cm(sc.arena.height), cm(sc.arena.corner_radius); },
+    [](sim::Scenario& sc) { cm(sc.arena.hive.center.x), cm(sc.arena.hive.center.y); },
+    [](sim::Scenario& sc) {
+        cm(sc.arena.robot_start.x), cm(sc.arena.robot_start.y);
+        sc.arena.robot_heading = whole(sc.arena.robot_heading * 180 / sim::kPi) * sim::kPi / 180;
+    },
+    [](sim::Scenario& sc) {
+        for (auto& b : sc.arena.obstacles) cm(b.center.x), cm(b.center.y), cm(b.half_w), cm(b.half_h);
+    },
+    [](sim::Scenario& sc) {
+        for (auto& p : sc.arena.objects) cm(p.x), cm(p.y);
+    },
+};
+
+// Rounds every group at once, else each group that keeps the failure.
+bool rounder(Shrinker& s, std::string& text) {
+    sim::Scenario all = sim::parse_scenario(text, s.space.name);
+    for (Rounding r : kRoundings) r(all);
+    const std::string all_text = sim::write_scenario(all);
+    if (all_text == text) return false;
+    if (s.keeps(all_text, text)) return true;
+    bool changed = false;
+    for (Rounding r : kRoundings) {
+        sim::Scenario one = sim::parse_scenario(text, s.space.name);
+        r(one);
+        const std::string one_text = sim::write_scenario(one);
+        if (one_text != text) changed = s.keeps(one_text, text) || changed;
     }
-    for (auto& p : sc.arena.objects) cm(p.x), cm(p.y);
-    cm(sc.arena.robot_start.x), cm(sc.arena.robot_start.y), cm(sc.arena.hive.center.x), cm(sc.arena.hive.center.y);
-    cm(sc.arena.width), cm(sc.arena.height), cm(sc.arena.corner_radius);
-    sc.arena.robot_heading = whole(sc.arena.robot_heading * 180 / sim::kPi) * sim::kPi / 180;
-    return sc;
+    return changed;
+}
+
+// A property violated at a moment (not judged at the end): the mission can end
+// a few seconds after it, which makes the story shorter to replay and read.
+bool end_soon_after(Shrinker& s, std::string& text) {
+    const std::string& name = s.rs.properties[static_cast<std::size_t>(s.property)].name;
+    if (name != "inside" && name != "no-stuck" && name != "released-at-home") return false;
+    sim::Scenario sc = sim::parse_scenario(text, s.space.name);
+    const double end = std::ceil(s.best.result.margin(name)->t) + 3;
+    if (end >= sc.duration_s) return false;
+    sc.duration_s = end;
+    return s.keeps(sim::write_scenario(sc), text);
 }
 
 // Step 3: drop objects and obstacles (last first), then round; repeated until nothing helps.
@@ -82,9 +117,7 @@ bool smaller_layout(Shrinker& s, std::string& text) {
         next.arena.obstacles.erase(next.arena.obstacles.begin() + static_cast<std::ptrdiff_t>(k));
         changed = s.keeps(sim::write_scenario(next), text) || changed;
     }
-    const std::string round_text = sim::write_scenario(rounded(sim::parse_scenario(text, s.space.name)));
-    if (round_text != text) changed = s.keeps(round_text, text) || changed;
-    return changed;
+    return rounder(s, text) || changed;
 }
 
 // The dimensions at whose both ends the failure stays.
@@ -125,6 +158,7 @@ Shrunk shrink(const sim::Space& space, const RunSettings& rs, const Found& found
     // Step 2: the layout listed.
     out.text = c.text;
     out.listed = s.keeps(sim::write_scenario(sim::parse_scenario(c.text, space.name)), out.text);
+    if (out.listed) end_soon_after(s, out.text);
     // Step 3, to a fixed point.
     changed = out.listed;
     while (changed && s.left > 0) changed = smaller_layout(s, out.text);

@@ -4,9 +4,12 @@
 // still fails under the same noise seed.
 //   1. every dimension of the space toward its nominal value (all the way, or
 //      by halves);
-//   2. the layout written out (obstacles and objects listed, no random layout);
+//   2. the layout written out (obstacles and objects listed, no random layout),
+//      and a failure at a moment (inside, no-stuck, released-at-home) ends the
+//      mission 3 s after it;
 //   3. objects dropped, obstacles dropped, positions and sizes rounded to whole
-//      centimetres and the heading to whole degrees.
+//      centimetres and the heading to whole degrees (all at once, else group
+//      by group: the arena, the hive, the start, the obstacles, the objects).
 // Then each dimension is tried at both ends of its range: those at which the
 // failure stays are printed as free (Hypothesis's "explain" phase).
 #include <string>

@@ -83,7 +83,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     MissionResult res;
     res.chart = opt.chart;
     res.seed = params.seed;
-    for (const auto& name : property_names()) res.margins.push_back({name, 1, 0, 0, 0, ""});
+    for (const auto& name : property_names()) res.margins.push_back({name, 1, 0, 0, 0, 0, ""});
     const Parts parts = make_parts(arena, robot, opt, world, controller.chart().graph().rows.size(), res);
 
     // Control ticks and physics steps interleave on one clock until time is

@@ -62,6 +62,7 @@ struct Margin {
     std::string property; // "inside", "no-loss", "no-stuck", "delivers", "released-at-home", "battery-home"
     double value = 0;     // the minimum over the mission (for each property: see its monitor)
     double t = 0;         // when that minimum was first reached (s)
+    double since = 0;     // when the story of that minimum began: a stuck robot's confinement or first turn-back of the loop (else = t)
     double x = 0, y = 0;  // where (dm): the robot, or the object concerned
     std::string why;      // one short phrase, e.g. "object 3 wholly over the line"
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "falsify/artifacts.hpp"
 #include "falsify/falsify.hpp"
+#include "falsify/from_checker.hpp"
 #include "falsify/replay.hpp"
 #include "sim/scenario_writer.hpp"
 #include "statecharts/charts.hpp"
@@ -173,6 +175,36 @@ TEST(Artifacts, TheWrittenScenarioReplaysWithTheSameMarginAndTheReplayNamesAChan
     std::ofstream(opt.out + "/" + r.failures[0].file + ".toml") << flipped;
     EXPECT_FALSE(replay_scenarios(opt.out, 1)[0].as_expected());
     EXPECT_NE(format_replay(replay_scenarios(opt.out, 1)).find("VERDICT CHANGED"), std::string::npos);
+    std::filesystem::remove_all(opt.out);
+    std::filesystem::remove(space_file);
+}
+
+TEST(Properties, TheCheckersListIsTheSimulatorsMonitors) {
+    EXPECT_EQ(verify::physical_properties(), sim::property_names());
+}
+
+TEST(FromChecker, ThePapersObstacleNearTheLineIsFoundAsTheCheckersBackoffRestart) {
+    FalsifyOptions opt;
+    opt.chart = "paper";
+    opt.out = temp_dir("leads");
+    const std::string space_file = opt.out + "-space.toml";
+    std::ofstream(space_file) << kNearLine;
+    opt.space = space_file;
+    opt.budget = 8;
+    opt.methods = {Method::Uniform};
+    opt.flaky_seeds = 0;
+    opt.shrink_budget = 10;
+    opt.jobs = 2;
+    const auto leads = search_from_checker(opt);
+    const auto restart = std::find_if(leads.begin(), leads.end(), [](const Lead& l) { return l.check == "inv.no-backoff-restart-by-edge"; });
+    ASSERT_NE(restart, leads.end());
+    EXPECT_EQ(restart->property, "inside");
+    EXPECT_FALSE(restart->found.empty()) << format_leads(leads);
+    EXPECT_TRUE(std::filesystem::exists(restart->found));
+    const auto conflict = std::find_if(leads.begin(), leads.end(), [](const Lead& l) { return l.check == "conflict"; });
+    ASSERT_NE(conflict, leads.end());
+    EXPECT_TRUE(conflict->property.empty()); // not a run: nothing to search
+    EXPECT_TRUE(std::filesystem::exists(opt.out + "/leads.txt"));
     std::filesystem::remove_all(opt.out);
     std::filesystem::remove(space_file);
 }

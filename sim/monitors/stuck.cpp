@@ -55,7 +55,7 @@ std::optional<double> TurnBacks::tick(Phase phase, int held, Vec at, double t, d
     for (Place& p : places) p.left = p.left || dist(p.at, at) > away;
     if (!turned_back) return std::nullopt;
     for (const Place& p : places)
-        if (p.left) nearest = std::min(nearest, dist(p.at, at));
+        if (p.left && dist(p.at, at) < nearest) nearest = dist(p.at, at), nearest_t = p.t;
     const auto again = std::find_if(places.begin(), places.end(), [&](const Place& p) { return p.left && dist(p.at, at) < radius; });
     const std::optional<double> since = again == places.end() ? std::nullopt : std::optional<double>(again->t);
     places.push_back({at, t});
@@ -71,7 +71,7 @@ void StuckMonitor::on_tick(const Tick& tick, MissionResult& res) {
             char why[96];
             std::snprintf(why, sizeof why, "turned back %.0f cm from an earlier turn-back of this return", turn_backs_.nearest * 10);
             return std::string(why);
-        });
+        }, turn_backs_.nearest_t);
     if (loop && !reported_) {
         char why[96];
         std::snprintf(why, sizeof why, "turned back again where this return was turned back at %.1f s", *loop);
@@ -114,7 +114,7 @@ void StuckMonitor::observe_confined(const Tick& tick) {
         else
             std::snprintf(why, sizeof why, "within %.0f cm of one place for %.0f s", radius_ * 10, held);
         return std::string(why);
-    });
+    }, t - held);
 }
 
 } // namespace forager::sim

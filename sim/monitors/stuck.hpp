@@ -55,6 +55,7 @@ struct TurnBacks {
     Phase before = Phase::Wander;
     std::vector<Place> places; // where this return was turned back
     double nearest = 0;        // after tick(): at a turn-back while carrying, the distance to the nearest place left before (inf: none)
+    double nearest_t = 0;      // ... and when the robot was turned back there
     std::optional<double> tick(Phase phase, int held, Vec at, double t, double radius, double away);
 };
 

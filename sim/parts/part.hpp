@@ -57,11 +57,13 @@ protected:
     // End-of-mission checks (delivers, battery-home), before the margin is written.
     virtual void finish(MissionResult&) {}
     // A new value of the property: kept when below the running minimum (why() is called only then).
+    // `since` (< 0: t) is when what it measures began (Margin::since).
     template <class Why>
-    void observe(double value, double t, Vec at, Why&& why) {
+    void observe(double value, double t, Vec at, Why&& why, double since = -1) {
         if (value >= margin_.value) return;
         margin_.value = value;
         margin_.t = t;
+        margin_.since = since < 0 ? t : since;
         margin_.x = at.x;
         margin_.y = at.y;
         margin_.why = why();
