@@ -61,6 +61,11 @@ std::string scenario_file(const FalsifyOptions& opt, const Reported& r) {
     h << buf;
     h << "# class = " << class_text(r) << ": " << r.verdict.summary << "\n";
     h << "# flakiness = " << flakiness_text(r) << "\n";
+    if (!r.counterexample.empty()) {
+        h << "# the checker's counterexample for " << r.verdict.check << " (also " << r.file << "-counterexample.json):\n";
+        std::istringstream steps(r.counterexample);
+        for (std::string line; std::getline(steps, line);) h << "#   " << line << "\n";
+    }
     h << "# expected = fails\n\n";
     return h.str() + r.shrunk.text;
 }
@@ -68,11 +73,12 @@ std::string scenario_file(const FalsifyOptions& opt, const Reported& r) {
 void write_failure(const FalsifyOptions& opt, const RunSettings& rs, const Reported& r) {
     const std::string text = scenario_file(opt, r);
     write_file_atomic(path_in(opt, r.file + ".toml"), text);
+    if (!r.counterexample_json.empty()) write_file_atomic(path_in(opt, r.file + "-counterexample.json"), r.counterexample_json);
     sim::MissionOptions extra;
     extra.trace_csv = path_in(opt, r.file + ".csv");
     extra.record_every_s = 0.1;
     Outcome o = evaluate(text, path_in(opt, r.file + ".toml"), rs, &extra);
-    o.result.recording.title = "forager sim --chart " + opt.chart + " --scenario " + path_in(opt, r.file + ".toml");
+    o.result.recording.title = "forager sim --chart " + opt.chart + " --scenario " + r.file + ".toml"; // its name alone: the same picture in any folder
     write_file_atomic(path_in(opt, r.file + ".svg"), sim::mission_svg(o.result.recording));
 }
 

@@ -4,6 +4,8 @@
 //                      its header says the command, chart, property, margin,
 //                      class, flakiness and the expected verdict;
 //   NNN-PROPERTY.csv   its trace (forager sim --trace), NNN-PROPERTY.svg its picture;
+//   NNN-PROPERTY-counterexample.json  for a chart-logic failure, the checker's
+//                      counterexample as forager check --trace-dir writes it;
 //   results.csv        one row per trial in ARCH-COMP's validation form
 //                      (system, property, simulations, time, falsified, input, ...);
 //   summary.txt        the table format_summary prints.
@@ -26,7 +28,7 @@ Header read_header(const std::string& text, const std::string& file);
 // The scenario file's text: the header, then the shrunk scenario.
 std::string scenario_file(const FalsifyOptions& opt, const Reported& r);
 
-// Writes NNN-PROPERTY.toml, .csv and .svg into opt.out (the mission is run
+// Writes NNN-PROPERTY.toml, .csv, .svg (and the counterexample) into opt.out (the mission is run
 // once more, with its trace and recording).
 void write_failure(const FalsifyOptions& opt, const RunSettings& rs, const Reported& r);
 

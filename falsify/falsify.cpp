@@ -52,6 +52,10 @@ void classify(const verify::AbstractModel& model, const FalsifyOptions& opt, con
     const auto tick = static_cast<std::size_t>(std::llround(m->t / extra.control_dt));
     const std::size_t at = std::min(tick, o.result.predicates.empty() ? 0 : o.result.predicates.size() - 1);
     r.verdict = model.classify(o.result.predicates, at, window_ticks(*m, extra.control_dt), r.property);
+    if (r.verdict.cls != verify::FailureClass::ChartLogic || r.verdict.counterexample.steps.empty()) return;
+    const ChartGraph& g = *rs.graph;
+    r.counterexample = verify::format(r.verdict.counterexample, g, model.report().initial_leaf);
+    r.counterexample_json = verify::to_json(r.verdict.counterexample, g, r.verdict.check, r.verdict.summary).dump(2) + "\n";
 }
 
 // Which trials of 1..trials this shard runs.

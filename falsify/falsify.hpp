@@ -41,6 +41,8 @@ struct Reported {
     int flaky_failed = 0, flaky_runs = 0; // reruns under other noise seeds that fail the same property
     sim::Margin margin;         // the property's margin in the shrunk scenario
     verify::AbstractVerdict verdict;
+    std::string counterexample; // chart-logic: the checker's counterexample as numbered steps (verify::format)
+    std::string counterexample_json; // ... and as forager check --trace-dir writes it (forager replay, forager dot --highlight)
     std::string property;       // its name
     std::string file;           // "001-inside" (the folder's NNN-PROPERTY.toml, .csv, .svg)
 };

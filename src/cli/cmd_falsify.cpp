@@ -61,11 +61,9 @@ void add_search_options(CLI::App& cmd, falsify::FalsifyOptions& o, std::string& 
     cmd.add_option_function<std::string>(
            "--shard",
            [&o](const std::string& v) {
-               const auto check = [](const std::string& s) { return options::check_integer(s, 1, 999999); };
-               const auto [i, n] = options::read_pair("--shard", v, '/', check, "I/N");
-               o.shard_index = std::stoi(i);
-               o.shard_count = std::stoi(n);
-               if (o.shard_index > o.shard_count) throw CLI::ValidationError("--shard", "'" + v + "' is not I/N with I <= N");
+               const auto [i, n] = options::ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
+               o.shard_index = static_cast<int>(i);
+               o.shard_count = static_cast<int>(n);
            },
            "I/N: run trials I, I + N, ... (cluster job arrays)");
     cmd.add_option("--seed", o.seed, "fixes every trial's random stream")->check(options::seed())->capture_default_str();

@@ -31,16 +31,6 @@ void draw_progress(const sim::SweepProgress& p) {
     std::fflush(stderr);
 }
 
-// "A-B" or "I/N" (the `form`): two integers in [lo, hi], the first at most the
-// second (the `order`), or a CLI::ValidationError naming the option and what is wrong.
-std::pair<long long, long long> ordered_pair(const char* option, const std::string& text, char sep, long long lo, long long hi,
-                                             const char* form, const char* order) {
-    const auto check = [lo, hi](const std::string& s) { return options::check_integer(s, lo, hi); };
-    const auto [a, b] = options::read_pair(option, text, sep, check, form);
-    const long long first = std::stoll(a), second = std::stoll(b);
-    if (first > second) throw CLI::ValidationError(option, "'" + text + "' is not " + form + " with " + order);
-    return {first, second};
-}
 } // namespace
 
 Run add_sweep(CLI::App& app) {
@@ -49,7 +39,7 @@ Run add_sweep(CLI::App& app) {
     cmd->add_option_function<std::string>(
            "--seeds",
            [o](const std::string& v) {
-               const auto [a, b] = ordered_pair("--seeds", v, '-', 0, std::numeric_limits<long long>::max(), "A-B", "A <= B");
+               const auto [a, b] = options::ordered_pair("--seeds", v, '-', 0, std::numeric_limits<long long>::max(), "A-B", "A <= B");
                o->first_seed = static_cast<std::uint64_t>(a);
                o->last_seed = static_cast<std::uint64_t>(b);
            },
@@ -62,7 +52,7 @@ Run add_sweep(CLI::App& app) {
     cmd->add_option_function<std::string>(
            "--shard",
            [o](const std::string& v) {
-               const auto [i, n] = ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
+               const auto [i, n] = options::ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
                o->shard_index = static_cast<int>(i);
                o->shard_count = static_cast<int>(n);
            },

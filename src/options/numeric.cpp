@@ -103,4 +103,13 @@ CLI::Validator seed() {
     return validator([](const std::string& text) { return check_seed(text); }, "");
 }
 
+std::pair<long long, long long> ordered_pair(const char* option, const std::string& text, char sep, long long lo, long long hi,
+                                             const char* form, const char* order) {
+    const auto check = [lo, hi](const std::string& s) { return check_integer(s, lo, hi); };
+    const auto [a, b] = read_pair(option, text, sep, check, form);
+    const long long first = std::stoll(a), second = std::stoll(b);
+    if (first > second) throw CLI::ValidationError(option, "'" + text + "' is not " + form + " with " + order);
+    return {first, second};
+}
+
 } // namespace forager::options

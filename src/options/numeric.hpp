@@ -37,6 +37,12 @@ std::pair<std::string, std::string> read_pair(const std::string& option, const s
                                               const std::function<std::string(const std::string&)>& check,
                                               const char* form);
 
+// "A-B" or "I/N" (the `form`): two whole numbers in [lo, hi], the first at most
+// the second (`order` says so: "A <= B"), or a CLI::ValidationError naming the
+// option and what is wrong.
+std::pair<long long, long long> ordered_pair(const char* option, const std::string& text, char sep, long long lo, long long hi,
+                                             const char* form, const char* order);
+
 // The three checks as CLI11 validators, for add_option(...)->check(...).
 CLI::Validator number_in(const Interval& range, const char* unit = "");
 CLI::Validator integer_in(long long lo, long long hi);

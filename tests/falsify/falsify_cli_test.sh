@@ -31,6 +31,18 @@ refused "$tmp/syntax.toml" "^forager: error: $tmp/syntax.toml:[0-9]+:[0-9]+: "
 timeout 60 "$forager" falsify --chart paper --space "$root/spaces/paper-family.toml" --property insde --budget 4 --out "$tmp/out" 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "unknown property 'insde'" "$tmp/err" && [ ! -e "$tmp/out" ] || fail "bad property: $(cat "$tmp/err")"
 
+# Bad options: exit 2, one line naming the option, nothing written.
+for bad in "--budget 0" "--budget nan" "--trials -1" "--method annealing" "--shard 3/2" "--time inf" "--flaky x" "--seed -3"; do
+  # shellcheck disable=SC2086
+  timeout 60 "$forager" falsify --chart paper --space "$root/spaces/paper-family.toml" --property inside $bad --out "$tmp/out" >"$tmp/stdout" 2>"$tmp/err"
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "falsify $bad: exited $rc, want 2"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^forager: error: ${bad%% *}" "$tmp/err" || fail "falsify $bad: $(cat "$tmp/err")"
+  [ ! -e "$tmp/out" ] || fail "falsify $bad: wrote $tmp/out"
+done
+timeout 60 "$forager" falsify --chart paper --space "$root/spaces/paper-family.toml" --out "$tmp/out" 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "property" "$tmp/err" && [ ! -e "$tmp/out" ] || fail "no --property: $(cat "$tmp/err")"
+
 # A search that finds the paper's escape: exit 1 (a finding), its files, and sim replays it.
 cat >"$tmp/near-line.toml" <<'TOML'
 duration_s = 60

@@ -4,8 +4,8 @@
 #   traces and reports of `forager sim` for seeds 1-20 of both charts, the
 #   check reports (JSON and text) of both charts with both exits, their Promela
 #   models and DOT drawings, `forager sweep --seeds 1-50` lines without wall
-#   times, the seed-1 SVG and replay page, and seeds 1-3 with every fault and
-#   with the edge-follow exit.
+#   times, the seed-1 SVG and replay page, seeds 1-3 with every fault and
+#   with the edge-follow exit, and a small `forager falsify` run's files.
 #   tests/identical/outputs.sh BIN OUT
 set -euo pipefail
 bin=$1
@@ -56,3 +56,14 @@ for f in "$out"/sim-*.json; do
   sed -E 's/"wall_s": [-0-9.eE+]+,?//' "$f" >"$f.tmp"
   mv "$f.tmp" "$f"
 done
+# A falsify run, every method: the shrunk scenarios, their traces, pictures and
+# counterexamples, and results.csv; without what its input does not decide (the
+# wall times, and the paths in the headers' command and replay lines).
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rc=0
+"$bin" falsify --chart paper --space "$root/spaces/paper-family.toml" --property inside --trials 2 --budget 30 --flaky 4 \
+  --shrink-budget 60 --jobs 2 --out "$out/falsify" >/dev/null || rc=$?
+[ "$rc" -le 1 ] || { echo "outputs: falsify exited $rc" >&2; exit 1; }
+rm "$out/falsify/summary.txt"
+sed -i -E 's/^(([^,]*,){3})[0-9.]+,/\1-,/' "$out/falsify/results.csv"
+sed -i -E '/^# (found by|replay): /d' "$out"/falsify/*.toml
