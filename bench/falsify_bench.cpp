@@ -4,8 +4,11 @@
 // 1. `paper` / inside on spaces/paper-family.toml: K trials per method, budget
 //    200: falsified k/K, mean simulations to the first violation, the search's
 //    own share of the wall time (proposing, bookkeeping; not missions).
-// 2. `fixed` on the paper family, every property but delivers, --all, one cem
+// 2. `fixed` / inside on spaces/default-arena.toml, K/2 trials per method,
+//    budget 100: a rarer failure, where the methods differ.
+// 3. `fixed` on the paper family, every property but delivers, --all, one cem
 //    trial: the distinct failures found, each shrunk.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -24,17 +27,17 @@ std::string scratch(const char* name) {
     return p.string();
 }
 
-void methods_side_by_side(int trials, int jobs) {
+void methods_side_by_side(const char* chart, const char* space, int budget, int trials, int jobs) {
     falsify::FalsifyOptions o;
-    o.chart = "paper";
-    o.space = std::string(FORAGER_SPACES) + "/paper-family.toml";
+    o.chart = chart;
+    o.space = std::string(FORAGER_SPACES) + "/" + space;
     o.properties = "inside";
-    o.budget = 200;
+    o.budget = budget;
     o.trials = trials;
     o.jobs = jobs;
     o.flaky_seeds = 20;
-    o.out = scratch("paper");
-    o.command = "falsify_bench (paper, inside)";
+    o.out = scratch(chart);
+    o.command = std::string("falsify_bench (") + chart + ", inside, " + space + ")";
     const auto r = falsify::run_falsify(o);
     std::cout << falsify::format_summary(o, r) << "\n";
 }
@@ -48,7 +51,7 @@ void fixed_failure_modes(int budget, int jobs) {
     o.methods = {falsify::Method::Cem};
     o.all = true;
     o.jobs = jobs;
-    o.out = scratch("fixed");
+    o.out = scratch("fixed-all");
     o.command = "falsify_bench (fixed, every property but delivers, --all)";
     const auto r = falsify::run_falsify(o);
     std::cout << falsify::format_summary(o, r);
@@ -72,7 +75,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: falsify_bench [trials>=1] [fixed_budget>=1] [jobs>=1]\n");
         return 2;
     }
-    methods_side_by_side(trials, jobs);
+    methods_side_by_side("paper", "paper-family.toml", 200, trials, jobs);
+    methods_side_by_side("fixed", "default-arena.toml", 100, std::max(1, trials / 2), jobs);
     fixed_failure_modes(budget, jobs);
     return 0;
 }

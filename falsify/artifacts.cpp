@@ -34,8 +34,9 @@ std::string csv_field(const std::string& s) {
 } // namespace
 
 Header read_header(const std::string& text, const std::string& file) {
-    Header h{header_value(text, "chart"), header_value(text, "property"), header_value(text, "expected")};
-    for (const auto& [key, value] : {std::pair{"chart", &h.chart}, {"property", &h.property}, {"expected", &h.expected}})
+    Header h{sim::parse_scenario(text, file).chart, header_value(text, "property"), header_value(text, "expected")};
+    if (h.chart.empty()) throw std::runtime_error(file + ": no chart = \"...\" in it: which chart fails here?");
+    for (const auto& [key, value] : {std::pair{"property", &h.property}, {"expected", &h.expected}})
         if (value->empty()) throw std::runtime_error(file + ": the header has no '# " + key + " = ...' line");
     if (h.expected != "fails" && h.expected != "holds")
         throw std::runtime_error(file + ": '# expected = " + h.expected + "' is neither 'fails' nor 'holds'");
@@ -52,9 +53,9 @@ std::string scenario_file(const FalsifyOptions& opt, const Reported& r) {
       << (r.shrunk.listed ? "" : "; the layout is still drawn from the seed") << "\n";
     std::string free;
     for (const auto& f : r.shrunk.free) free += (free.empty() ? "" : ", ") + f;
-    h << "# free: " << (free.empty() ? "none of the space's dimensions" : free) << " (the failure stays at both ends of its range)\n";
+    h << "# free: " << (free.empty() ? "none of the space's ranges" : free)
+      << " (the failure stays at both ends of each, around the shrunk point of the space, before its layout was listed)\n";
     h << "# replay: forager sim --chart " << opt.chart << " --scenario " << path_in(opt, r.file + ".toml") << "\n";
-    h << "# chart = " << opt.chart << "\n";
     h << "# property = " << r.property << "\n";
     std::snprintf(buf, sizeof buf, "# margin = %.6f (at %.2f s, (%.2f, %.2f) dm: %s)\n", r.margin.value, r.margin.t, r.margin.x,
                   r.margin.y, r.margin.why.c_str());
@@ -67,7 +68,7 @@ std::string scenario_file(const FalsifyOptions& opt, const Reported& r) {
         for (std::string line; std::getline(steps, line);) h << "#   " << line << "\n";
     }
     h << "# expected = fails\n\n";
-    return h.str() + r.shrunk.text;
+    return h.str() + with_top_level(r.shrunk.text, "chart", "\"" + opt.chart + "\"");
 }
 
 void write_failure(const FalsifyOptions& opt, const RunSettings& rs, const Reported& r) {

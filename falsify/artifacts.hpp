@@ -15,14 +15,15 @@
 
 namespace forager::falsify {
 
-// The header's `key = value` comment lines, read back by the corpus replay.
+// What the corpus replay reads back: the scenario's `chart` key and the
+// header's `# property = ` and `# expected = ` lines.
 struct Header {
-    std::string chart;
-    std::string property;
+    std::string chart;    // the chart the scenario is replayed with
+    std::string property; // the property it is judged by
     std::string expected; // "fails" or "holds"
 };
-// Reads the header of a scenario written by falsify (or kept in scenarios/found/);
-// throws std::runtime_error naming the file and the missing key.
+// Reads them from a scenario written by falsify (or kept in scenarios/found/);
+// throws std::runtime_error (sim::ScenarioError) naming the file and what is missing.
 Header read_header(const std::string& text, const std::string& file);
 
 // The scenario file's text: the header, then the shrunk scenario.

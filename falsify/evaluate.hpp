@@ -31,7 +31,7 @@ struct Outcome {
     std::string error;       // the scenario reader's message for an invalid point
     double score = 0;        // the least margin over the properties (< 0: one is violated)
     int violated = -1;       // index into RunSettings::properties of the first violated one, -1 if none
-    sim::MissionResult result;
+    sim::MissionResult result; // the mission, margins and all
 };
 
 // The mission options `forager sim --scenario FILE --chart C` uses for `sc`.

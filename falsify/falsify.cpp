@@ -93,26 +93,63 @@ std::string class_text(const Reported& r) {
 
 std::string flakiness_text(const Reported& r) {
     if (r.flaky_runs == 0) return "not rerun under other seeds";
+    const char* layout = r.shrunk.listed ? "" : "; its layout is drawn from each seed too";
     const auto [lo, hi] = sim::wilson95(r.flaky_failed, r.flaky_runs);
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "fails under %d of %d other noise seeds (95%% CI %.0f-%.0f%%)", r.flaky_failed, r.flaky_runs,
-                  100 * lo, 100 * hi);
+    char buf[192];
+    std::snprintf(buf, sizeof buf, "fails under %d of %d other noise seeds (95%% CI %.0f-%.0f%%)%s", r.flaky_failed, r.flaky_runs,
+                  100 * lo, 100 * hi, layout);
     return buf;
 }
 
+OutputFolder::OutputFolder(const std::string& path) : path_(path) {
+    namespace fs = std::filesystem;
+    if (fs::exists(path) && (!fs::is_directory(path) || !fs::is_empty(path)))
+        throw std::invalid_argument("--out: '" + path + "' exists and is not an empty folder (falsify writes a folder of its own)");
+    created_ = !fs::exists(path);
+    fs::create_directories(path);
+}
+
+OutputFolder::~OutputFolder() {
+    if (kept_) return;
+    std::error_code ignored; // a run that failed leaves nothing behind
+    if (created_) std::filesystem::remove_all(path_, ignored);
+    else
+        for (const auto& e : std::filesystem::directory_iterator(path_, ignored)) std::filesystem::remove_all(e.path(), ignored);
+}
+
+namespace {
+// Shrinks, reruns, classifies and writes one violation a trial reports.
+Reported report_violation(const sim::Space& space, const RunSettings& rs, const verify::AbstractModel& model,
+                          const FalsifyOptions& opt, std::size_t method_index, int trial, const Found& f) {
+    Reported r;
+    r.number = static_cast<int>(method_index) * opt.trials + trial;
+    r.method = opt.methods[method_index];
+    r.trial = trial;
+    r.found = f;
+    r.property = rs.properties[static_cast<std::size_t>(f.property)].name;
+    r.file = file_stem(r.number, r.property);
+    r.shrunk = shrink(space, rs, r.found, opt.duration_s, opt.shrink_budget);
+    r.margin = property_detail(rs.properties[static_cast<std::size_t>(f.property)], r.shrunk.outcome.result, *rs.graph);
+    measure_flakiness(opt, rs, r);
+    classify(model, opt, rs, r);
+    write_failure(opt, rs, r);
+    return r;
+}
+} // namespace
+
 FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(const Progress&)>& progress) {
+    // Everything that can be refused is read before the folder is made.
     const sim::Space space = sim::load_space(opt.space);
     const auto chart = make_chart(opt.chart, ExitMode::BackoffTurn);
     RunSettings rs{opt.chart, parse_properties(opt.properties, chart->graph()), &chart->graph()};
     const std::vector<int> trials = shard_trials(opt);
     const verify::AbstractModel model(*chart);
-    std::filesystem::create_directories(opt.out);
+    OutputFolder folder(opt.out);
 
     FalsifyResult res;
     Progress p{0, trials.size() * opt.methods.size(), 0, opt.budget, "search"};
     for (std::size_t mi = 0; mi < opt.methods.size(); ++mi) {
         for (int t : trials) {
-            // Search.
             TrialSettings ts{opt.methods[mi], t, opt.seed, opt.budget, opt.all, opt.jobs, opt.duration_s};
             auto on_batch = [&](int sims) {
                 p.simulations = sims;
@@ -120,28 +157,16 @@ FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(co
                 if (progress) progress(p);
             };
             res.trials.push_back(run_trial(space, rs, ts, on_batch));
-            // Shrink, rerun, classify and write each violation it reports.
             for (const Found* f : reported_of(res.trials.back())) {
-                Reported r;
-                r.number = static_cast<int>(mi) * opt.trials + t;
-                r.method = opt.methods[mi];
-                r.trial = t;
-                r.found = *f;
-                r.property = rs.properties[static_cast<std::size_t>(f->property)].name;
-                r.file = file_stem(r.number, r.property);
                 p.stage = "shrink";
                 if (progress) progress(p);
-                r.shrunk = shrink(space, rs, r.found, opt.duration_s, opt.shrink_budget);
-                r.margin = property_detail(rs.properties[static_cast<std::size_t>(f->property)], r.shrunk.outcome.result, *rs.graph);
-                measure_flakiness(opt, rs, r);
-                classify(model, opt, rs, r);
-                write_failure(opt, rs, r);
-                res.failures.push_back(std::move(r));
+                res.failures.push_back(report_violation(space, rs, model, opt, mi, t, *f));
             }
             ++p.trials_done;
         }
     }
     write_results(opt, res);
+    folder.keep();
     return res;
 }
 
@@ -187,8 +212,13 @@ std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
         const auto [lo, hi] = sim::wilson95(k, n);
         char mean[32] = "-";
         if (k > 0) std::snprintf(mean, sizeof mean, "%.1f", sims / k);
+        if (n == 0) {
+            o << method_name(m) << ": no trial of 1.." << opt.trials << " falls to shard " << opt.shard_index << "/" << opt.shard_count
+              << "\n";
+            continue;
+        }
         std::snprintf(buf, sizeof buf, "%-9s %4d/%-4d  %4.0f%%  %3.0f-%3.0f%%    %-16s  %10.1f  %7.2f\n", method_name(m), k, n,
-                      n ? 100.0 * k / n : 0.0, 100 * lo, 100 * hi, mean, wall - search, wall > 0 ? 100 * search / wall : 0.0);
+                      100.0 * k / n, 100 * lo, 100 * hi, mean, wall - search, wall > 0 ? 100 * search / wall : 0.0);
         o << buf;
     }
     o << "(mean simulations over the falsified trials; search %: the share of the trials' wall time not spent in missions)\n";

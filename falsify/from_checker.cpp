@@ -24,6 +24,7 @@ std::string properties_showing(const std::string& check) {
 std::vector<Lead> search_from_checker(const FalsifyOptions& opt, const std::function<void(const Progress&)>& progress) {
     const auto chart = make_chart(opt.chart, ExitMode::BackoffTurn);
     const verify::Report report = verify::check_chart(*chart);
+    OutputFolder folder(opt.out);
     // The leads, and each property they need searched once, into opt.out/PROPERTY/.
     std::vector<Lead> leads;
     std::map<std::string, FalsifyResult> searched;
@@ -53,11 +54,13 @@ std::vector<Lead> search_from_checker(const FalsifyOptions& opt, const std::func
             }
     }
     write_file_atomic(opt.out + "/leads.txt", format_leads(leads));
+    folder.keep();
     return leads;
 }
 
 std::string format_leads(const std::vector<Lead>& leads) {
     std::ostringstream o;
+    if (leads.empty()) return "every check of the chart holds: no counterexample to seed a search from\n";
     o << "checks the chart fails, and whether a physical scenario shows each:\n";
     for (const auto& l : leads) {
         o << "  " << l.check << ": " << l.summary << "\n    ";

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "sim/arena.hpp"
 
@@ -77,11 +76,14 @@ void Proposer::tell(const std::vector<Point>& points, const std::vector<double>&
     if (method_ != Method::Cem || points.empty()) return;
     ++generation_;
     // Refit the model to the elite: the lowest scores (closest to a violation).
-    std::vector<std::size_t> order(points.size());
-    std::iota(order.begin(), order.end(), 0);
+    // Only points that were worlds and ran: no world and not run score infinity.
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < points.size(); ++k)
+        if (std::isfinite(scores[k])) order.push_back(k);
+    if (order.size() < 2) return; // too few to fit: keep the model
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
-    const std::size_t n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(cem_.elite * static_cast<double>(points.size()))));
-    const std::size_t elite = std::min(n, points.size());
+    const auto wanted = static_cast<std::size_t>(cem_.elite * static_cast<double>(order.size()));
+    const std::size_t elite = std::min(order.size(), std::max<std::size_t>(2, wanted));
     for (std::size_t i = 0; i < dims_; ++i) {
         double mean = 0, var = 0;
         for (std::size_t k = 0; k < elite; ++k) mean += points[order[k]][i];

@@ -7,7 +7,8 @@
 //            high, each dimension alone high, each alone low), then uniform.
 //   uniform  independent uniform points: the baseline every falsifier reports.
 //   cem      the cross-entropy method: a Gaussian per coordinate, refitted
-//            to the best fifth of each generation (docs/falsify.md, Methods).
+//            to the best fifth of each generation's worlds, at least two
+//            (docs/falsify.md, Methods).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -45,10 +46,10 @@ private:
     Point corner(std::size_t k) const; // the k-th structured corner
     Point gaussian_point();
 
-    Method method_;
-    std::size_t dims_;
-    Rng rng_;
-    CemSettings cem_;
+    Method method_;                 // what it proposes
+    std::size_t dims_;              // coordinates per point
+    Rng rng_;                       // the trial's stream
+    CemSettings cem_;               // cem: its settings
     std::size_t proposed_ = 0;     // points proposed so far
     std::vector<double> mean_, sd_; // cem: the sampling model
     int generation_ = 0;           // cem: generations told

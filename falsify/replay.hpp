@@ -8,7 +8,7 @@
 namespace forager::falsify {
 
 struct Replayed {
-    std::string file;
+    std::string file;                      // the scenario
     std::string chart, property, expected; // from the header
     double margin = 0;                     // now
     bool fails = false;                    // now: margin < 0

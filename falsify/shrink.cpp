@@ -8,10 +8,10 @@ namespace forager::falsify {
 namespace {
 // The search state: the best text so far and the missions left.
 struct Shrinker {
-    const sim::Space& space;
-    const RunSettings& rs;
-    int property;
-    double duration_s;
+    const sim::Space& space; // the space the violation came from
+    const RunSettings& rs;   // chart and properties
+    int property;            // the property that must still fail
+    double duration_s;       // --time (0: the space's)
     int left;          // missions left in the budget
     int used = 0;      // missions run
     Outcome best;      // the current smallest failing world's mission
@@ -158,10 +158,12 @@ Shrunk shrink(const sim::Space& space, const RunSettings& rs, const Found& found
     // Step 2: the layout listed.
     out.text = c.text;
     out.listed = s.keeps(sim::write_scenario(sim::parse_scenario(c.text, space.name)), out.text);
-    if (out.listed) end_soon_after(s, out.text);
-    // Step 3, to a fixed point.
+    // Steps 2's ending and 3, together to a fixed point: a smaller layout can fail sooner.
     changed = out.listed;
-    while (changed && s.left > 0) changed = smaller_layout(s, out.text);
+    while (changed && s.left > 0) {
+        const bool sooner = end_soon_after(s, out.text);
+        changed = smaller_layout(s, out.text) || sooner;
+    }
     out.minimal = s.left > 0;
     out.simulations = s.used;
     out.outcome = std::move(s.best);

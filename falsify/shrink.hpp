@@ -10,7 +10,8 @@
 //   3. objects dropped, obstacles dropped, positions and sizes rounded to whole
 //      centimetres and the heading to whole degrees (all at once, else group
 //      by group: the arena, the hive, the start, the obstacles, the objects).
-// Then each dimension is tried at both ends of its range: those at which the
+// After step 1, each range is tried at both of its ends with the others at the
+// shrunk point (the layout still drawn from the seed): those at which the
 // failure stays are printed as free (Hypothesis's "explain" phase).
 #include <string>
 #include <vector>
@@ -26,9 +27,12 @@ struct Shrunk {
     bool listed = false;           // its layout is listed (step 2 kept the failure)
     bool minimal = false;          // every step was tried and none helped: "locally minimal", else "budget exhausted"
     int simulations = 0;           // missions run to shrink and explain
-    std::vector<std::string> free; // dimensions that can take any value of their range and it still fails
+    std::vector<std::string> free; // ranges at both of whose ends it still fails, around the point of step 1 (before the layout was listed)
     Outcome outcome;               // the shrunk scenario's mission
-    const char* status() const { return minimal ? "locally minimal" : "budget exhausted"; }
+    const char* status() const {
+        if (!minimal) return "budget exhausted";
+        return listed ? "locally minimal" : "locally minimal in the space's ranges (its layout could not be listed: drawn from the seed)";
+    }
 };
 
 // `property` indexes rs.properties; `budget` bounds the shrinking missions

@@ -71,6 +71,41 @@ std::string candidate_text(const sim::Space& space, const std::vector<double>& v
     return with_top_level(text, "duration_s", buf);
 }
 
+namespace {
+// The next batch from the trial's stream: each point's candidate, or an
+// invalid outcome where the point is no world (counted, not run).
+void propose(const sim::Space& space, const TrialSettings& ts, Proposer& proposer, std::vector<Point>& points,
+             std::vector<Candidate>& batch, std::vector<Outcome>& outcomes, int room) {
+    points = proposer.next(static_cast<std::size_t>(room));
+    batch.assign(points.size(), {});
+    outcomes.assign(points.size(), {});
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::uint64_t seed = draw_seed(proposer.rng());
+        try {
+            batch[i] = make_candidate(space, points[i], seed, ts.duration_s);
+        } catch (const sim::ScenarioError& e) {
+            outcomes[i].valid = false;
+            outcomes[i].error = e.what();
+        }
+    }
+}
+
+// Counts one outcome in proposal order; true once the trial is over (a violation, without --all).
+bool count(const TrialSettings& ts, const RunSettings& rs, const Candidate& c, const Outcome& o, TrialResult& tr) {
+    if (!o.valid) {
+        ++tr.invalid;
+        return false;
+    }
+    ++tr.simulations;
+    tr.best_score = std::min(tr.best_score, o.score);
+    for (std::size_t p = 0; p < rs.properties.size(); ++p) {
+        const double m = property_margin(rs.properties[p], o.result, *rs.graph);
+        if (m < 0 && (ts.all || !tr.falsified())) tr.found.push_back({c, tr.simulations, static_cast<int>(p), m});
+    }
+    return !ts.all && tr.falsified();
+}
+} // namespace
+
 TrialResult run_trial(const sim::Space& space, const RunSettings& rs, const TrialSettings& ts,
                       const std::function<void(int)>& progress) {
     const auto t0 = clock::now();
@@ -79,41 +114,28 @@ TrialResult run_trial(const sim::Space& space, const RunSettings& rs, const Tria
     tr.settings = ts;
     tr.best_score = std::numeric_limits<double>::infinity();
     Proposer proposer(ts.method, space.dims.size(), Rng::seeded(ts.seed, stream_of(ts)));
-    while (tr.simulations < ts.budget && (ts.all || !tr.falsified())) {
-        // Propose a batch and its seeds, in order, from the trial's stream.
-        const auto points = proposer.next(static_cast<std::size_t>(ts.budget - tr.simulations));
-        std::vector<Candidate> batch;
-        std::vector<Outcome> outcomes(points.size());
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            const std::uint64_t seed = draw_seed(proposer.rng());
-            try {
-                batch.push_back(make_candidate(space, points[i], seed, ts.duration_s));
-            } catch (const sim::ScenarioError& e) { // no world at this point: counted, not run
-                batch.push_back({});
-                outcomes[i].valid = false;
-                outcomes[i].error = e.what();
+    std::vector<Point> points;
+    std::vector<Candidate> batch;
+    std::vector<Outcome> outcomes;
+    bool over = false;
+    while (tr.simulations < ts.budget && !over) {
+        propose(space, ts, proposer, points, batch, outcomes, ts.budget - tr.simulations);
+        // Run `jobs` at a time and count in proposal order: the first violation is
+        // the same on any number of threads, and none runs past it for nothing.
+        std::vector<double> scores(points.size(), std::numeric_limits<double>::infinity());
+        const std::size_t chunk = static_cast<std::size_t>(std::max(1, ts.jobs));
+        for (std::size_t from = 0; from < batch.size() && !over; from += chunk) {
+            const std::size_t to = std::min(batch.size(), from + chunk);
+            const auto m0 = clock::now();
+            parallel_for(to - from, ts.jobs, [&](std::size_t k) {
+                if (outcomes[from + k].valid) outcomes[from + k] = evaluate(batch[from + k].text, space.name, rs);
+            });
+            missions_s += since(m0);
+            for (std::size_t i = from; i < to && !over; ++i) {
+                over = count(ts, rs, batch[i], outcomes[i], tr);
+                if (outcomes[i].valid) scores[i] = outcomes[i].score;
             }
         }
-        // Run it in parallel.
-        const auto m0 = clock::now();
-        parallel_for(batch.size(), ts.jobs, [&](std::size_t i) {
-            if (outcomes[i].valid) outcomes[i] = evaluate(batch[i].text, space.name, rs);
-        });
-        missions_s += since(m0);
-        // Count in proposal order, so the first violation is the same on any number of threads.
-        std::vector<double> scores;
-        for (std::size_t i = 0; i < batch.size() && (ts.all || !tr.falsified()); ++i) {
-            if (!outcomes[i].valid) {
-                ++tr.invalid;
-                scores.push_back(std::numeric_limits<double>::infinity());
-                continue;
-            }
-            ++tr.simulations;
-            scores.push_back(outcomes[i].score);
-            tr.best_score = std::min(tr.best_score, outcomes[i].score);
-            if (outcomes[i].violated >= 0) tr.found.push_back({batch[i], tr.simulations, outcomes[i].violated, outcomes[i].score});
-        }
-        scores.resize(points.size(), std::numeric_limits<double>::infinity());
         proposer.tell(points, scores);
         if (progress) progress(tr.simulations);
         if (tr.invalid > 100 * ts.budget) throw std::runtime_error(space.name + ": almost no point of the space is a valid world");

@@ -28,19 +28,19 @@ struct TrialSettings {
 
 // A violation found: the candidate, the simulation that found it (1-based), the property.
 struct Found {
-    Candidate candidate;
-    int simulation = 0;
-    int property = -1; // index into RunSettings::properties
-    double margin = 0;
+    Candidate candidate; // the world
+    int simulation = 0;  // which simulation of the trial (1-based)
+    int property = -1;   // index into RunSettings::properties
+    double margin = 0;   // its margin there (< 0)
 };
 
 struct TrialResult {
-    TrialSettings settings;
+    TrialSettings settings;  // how it ran
     int simulations = 0;     // run (to the first violation, or all of the budget)
     int invalid = 0;         // points that were no world (not counted as simulations)
     double best_score = 0;   // the least score seen
     std::vector<Found> found; // the first violation; with `all`, every one
-    double wall_s = 0;
+    double wall_s = 0;       // the trial's wall time
     double search_s = 0;     // of wall_s: proposing and bookkeeping, not missions
     bool falsified() const { return !found.empty(); }
 };

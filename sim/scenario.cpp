@@ -1,5 +1,6 @@
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -120,6 +121,20 @@ public:
         if (i == nullptr) fail(n->source(), name(key) + ": expected an integer, found " + type_name(*n));
         if (i->get() < 0) fail(n->source(), name(key) + " = " + std::to_string(i->get()) + " is negative");
         out = static_cast<std::uint64_t>(i->get());
+    }
+    // A name: lower-case letters, digits and '-' (a chart's name).
+    void name_value(const std::string& key, std::string& out) {
+        note(key, KeyInfo::other);
+        const toml::node* n = take(key);
+        if (n == nullptr) return;
+        const auto* v = n->as_string();
+        if (v == nullptr) fail(n->source(), name(key) + ": expected a string, found " + type_name(*n));
+        const std::string text = v->get();
+        const bool ok = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+            return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+        });
+        if (!ok) fail(n->source(), name(key) + " = '" + text + "' is not a chart name (lower-case letters, digits, '-')");
+        out = text;
     }
     const toml::table* table(const std::string& key) {
         note(key, KeyInfo::other);
@@ -357,6 +372,7 @@ Scenario parse_table(const toml::table& root, const std::string& file, const std
     if (seed_override != nullptr) seed = *seed_override;
     sc.params.seed = seed;
     top.number("duration_s", sc.duration_s, 0.001, 1e7);
+    top.name_value("chart", sc.chart);
 
     Arena& a = sc.arena;
     RandomLayout random;

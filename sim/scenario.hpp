@@ -1,6 +1,8 @@
 #pragma once
 // Scenario files (TOML): everything about the world a mission runs in. The
-// chart under test is not part of it (controller and experiment kept apart).
+// chart under test is not part of the world (controller and experiment kept
+// apart); a scenario may name the chart it is meant for (`chart = "paper"`),
+// which the commands run when no --chart is given.
 // Lengths in the file are centimetres; the simulator works in decimetres.
 #include <cstdint>
 #include <stdexcept>
@@ -20,6 +22,9 @@ struct Scenario {
     RobotSpec robot;
     double duration_s = 1200;
     Faults faults; // [faults]: what forager sim's fault options set (they override it)
+    // The chart it was found with (falsify writes it): forager sim and sweep
+    // run it when --chart is not given. "" for a world of any chart.
+    std::string chart;
 };
 
 // "file:line:col: message" — the whole what() is that one line.

@@ -145,6 +145,7 @@ void write_layout(std::ostringstream& o, const Arena& a) {
 std::string write_scenario(const Scenario& sc, const std::string& header) {
     std::ostringstream o;
     o << header;
+    if (!sc.chart.empty()) o << "chart = \"" << sc.chart << "\"\n";
     put_int(o, "seed", static_cast<long long>(sc.params.seed));
     put(o, "duration_s", sc.duration_s);
     write_arena(o, sc.arena);

@@ -208,3 +208,89 @@ TEST(FromChecker, ThePapersObstacleNearTheLineIsFoundAsTheCheckersBackoffRestart
     std::filesystem::remove_all(opt.out);
     std::filesystem::remove(space_file);
 }
+
+namespace {
+FalsifyOptions near_line_options(const std::string& name) {
+    FalsifyOptions opt;
+    opt.chart = "paper";
+    opt.out = temp_dir(name);
+    opt.space = opt.out + "-space.toml";
+    std::ofstream(opt.space) << kNearLine;
+    opt.properties = "inside";
+    opt.budget = 8;
+    opt.trials = 2;
+    opt.methods = {Method::Uniform, Method::Cem};
+    opt.flaky_seeds = 2;
+    opt.shrink_budget = 12;
+    return opt;
+}
+} // namespace
+
+TEST(Falsify, TheResultIsTheSameOnAnyNumberOfThreadsAndShards) {
+    FalsifyOptions one = near_line_options("jobs1");
+    one.jobs = 1;
+    const FalsifyResult whole = run_falsify(one);
+    std::vector<Reported> sharded;
+    for (int i = 1; i <= 2; ++i) {
+        FalsifyOptions part = near_line_options("shard" + std::to_string(i));
+        part.jobs = 2;
+        part.shard_index = i;
+        part.shard_count = 2;
+        for (auto& r : run_falsify(part).failures) sharded.push_back(std::move(r));
+        std::filesystem::remove_all(part.out);
+    }
+    ASSERT_EQ(whole.failures.size(), 4u);
+    ASSERT_EQ(sharded.size(), 4u);
+    for (const auto& w : whole.failures) {
+        const auto s = std::find_if(sharded.begin(), sharded.end(), [&](const Reported& r) { return r.file == w.file; });
+        ASSERT_NE(s, sharded.end()) << w.file;
+        EXPECT_EQ(s->shrunk.text, w.shrunk.text) << w.file;
+        EXPECT_EQ(s->margin.value, w.margin.value) << w.file;
+        EXPECT_EQ(s->flaky_failed, w.flaky_failed) << w.file;
+    }
+    std::filesystem::remove_all(one.out);
+}
+
+TEST(Falsify, AllReportsEveryPropertyAMissionViolates) {
+    FalsifyOptions opt = near_line_options("all");
+    opt.chart = "fixed";
+    opt.properties = "cover:6,cover:8"; // Wander -> AvoidEdges and back: every mission that meets the line
+    opt.duration_s = 60;
+    opt.all = true;
+    opt.trials = 1;
+    opt.budget = 2;
+    opt.methods = {Method::Uniform};
+    const FalsifyResult r = run_falsify(opt);
+    ASSERT_EQ(r.failures.size(), 2u);
+    EXPECT_EQ(r.failures[0].property, "cover:6");
+    EXPECT_EQ(r.failures[1].property, "cover:8");
+    EXPECT_NE(format_summary(opt, r).find("cover:8 (Search/AvoidEdges --[turn_done && !batt_low]--> Search/Wander): fired"),
+              std::string::npos)
+        << format_summary(opt, r);
+    std::filesystem::remove_all(opt.out);
+}
+
+TEST(Falsify, ARunThatFailsLeavesNoFolderAndAFullFolderIsRefused) {
+    FalsifyOptions opt = near_line_options("nothing");
+    std::ofstream(opt.space) << "[arena]\nwidth_cm = [20, 30]\nrandom_objects = 9\n"; // nine objects never fit
+    EXPECT_THROW(run_falsify(opt), std::runtime_error);
+    EXPECT_FALSE(std::filesystem::exists(opt.out));
+    std::filesystem::create_directories(opt.out);
+    std::ofstream(opt.out + "/old.toml") << "x";
+    std::ofstream(opt.space) << kNearLine;
+    EXPECT_THROW(run_falsify(opt), std::invalid_argument);
+    EXPECT_TRUE(std::filesystem::exists(opt.out + "/old.toml"));
+    std::filesystem::remove_all(opt.out);
+}
+
+TEST(FromChecker, AChartThatHoldsEveryCheckHasNothingToSeed) {
+    FalsifyOptions opt = near_line_options("fixed-leads");
+    opt.chart = "fixed";
+    const auto leads = search_from_checker(opt);
+    EXPECT_TRUE(leads.empty());
+    std::ifstream in(opt.out + "/leads.txt");
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("every check of the chart holds"), std::string::npos) << text.str();
+    std::filesystem::remove_all(opt.out);
+}

@@ -1,5 +1,6 @@
 // forager dot / forager summary: the chart as a drawing or as text.
 #include <fstream>
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -17,6 +18,15 @@ CLI::Option* add_chart_option(CLI::App& app, std::string& chart) {
     return app.add_option("--chart", chart, "which chart: paper (the negotiators as written) or fixed")
         ->check(CLI::IsMember(chart_names()))
         ->capture_default_str();
+}
+
+std::string chart_for(const CLI::Option& chart_option, const std::string& chart, const std::string& scenario_chart,
+                      const std::string& scenario_file) {
+    if (chart_option.count() > 0 || scenario_chart.empty()) return chart;
+    const auto& names = chart_names();
+    if (std::find(names.begin(), names.end(), scenario_chart) == names.end())
+        throw std::invalid_argument(scenario_file + ": chart = \"" + scenario_chart + "\" is not a chart of this forager");
+    return scenario_chart;
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // --replay: re-run scenarios it wrote, or the corpus, against their verdicts.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -28,6 +29,7 @@ std::vector<falsify::Method> read_methods(const std::string& list) {
     for (std::string name; std::getline(in, name, ',');) {
         const auto m = falsify::method_from(name);
         if (!m) throw CLI::ValidationError("--method", "'" + name + "' is not corners, uniform or cem");
+        if (std::find(out.begin(), out.end(), *m) != out.end()) throw CLI::ValidationError("--method", "'" + name + "' is given twice");
         out.push_back(*m);
     }
     if (out.empty()) throw CLI::ValidationError("--method", "no method given");
@@ -44,6 +46,7 @@ std::string command_line(const falsify::FalsifyOptions& o, const std::string& me
     if (o.duration_s > 0) c << " --time " << o.duration_s;
     if (o.shard_count > 1) c << " --shard " << o.shard_index << "/" << o.shard_count;
     if (o.all) c << " --all";
+    c << " --flaky " << o.flaky_seeds << " --shrink-budget " << o.shrink_budget;
     c << " --out " << o.out;
     return c.str();
 }
@@ -104,7 +107,8 @@ Run add_falsify(CLI::App& app) {
             const auto leads = falsify::search_from_checker(*o, progress);
             if (tty) std::fprintf(stderr, "\n");
             std::cout << falsify::format_leads(leads);
-            return 0;
+            const bool found = std::any_of(leads.begin(), leads.end(), [](const falsify::Lead& l) { return !l.found.empty(); });
+            return found ? 1 : 0;
         }
         const auto r = falsify::run_falsify(*o, progress);
         if (tty) std::fprintf(stderr, "\n");

@@ -24,7 +24,7 @@ Run add_sim(CLI::App& app) {
         std::optional<ExitMode> exit;
     };
     auto o = std::make_shared<Opts>();
-    add_chart_option(*cmd, o->mission.chart);
+    auto* chart = add_chart_option(*cmd, o->mission.chart);
     auto* seed = cmd->add_option("--seed", o->seed, "arena layout, wandering and sensor noise (overrides the scenario's)")
                      ->check(options::seed())
                      ->capture_default_str();
@@ -39,12 +39,13 @@ Run add_sim(CLI::App& app) {
     options::add_exit_home_option(*cmd, o->exit);
     cmd->add_option("--svg", o->svg, "draw the arena and the robot's path, coloured by state, to FILE");
     cmd->add_option("--html", o->html, "write a self-contained replay page to FILE (open it in a browser)");
-    return [cmd, o, seed, duration]() -> int {
+    return [cmd, o, seed, duration, chart]() -> int {
         if (!cmd->parsed()) return -1;
         const std::uint64_t* seed_override = seed->count() > 0 ? &o->seed : nullptr;
         sim::Scenario sc = o->scenario.empty() ? sim::default_scenario(o->seed)
                                                      : sim::load_scenario(o->scenario, seed_override);
         if (duration->count() == 0) o->mission.duration_s = sc.duration_s;
+        o->mission.chart = chart_for(*chart, o->mission.chart, sc.chart, o->scenario);
         o->mission.faults = faults_over_scenario(*cmd, sc.faults, o->mission.faults);
         if (o->wander) sc.params.wander = *o->wander;
         if (o->exit) sc.params.exit_home = *o->exit;

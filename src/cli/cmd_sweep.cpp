@@ -45,7 +45,7 @@ Run add_sweep(CLI::App& app) {
            },
            "seed range A-B (inclusive)")
         ->required();
-    add_chart_option(*cmd, o->chart);
+    auto* chart = add_chart_option(*cmd, o->chart);
     cmd->add_option("--scenario", o->scenario, "a TOML scenario file; default: the paper's mission")->check(CLI::ExistingFile);
     add_duration_option(*cmd, o->duration_s, "simulated seconds per mission (default: the scenario's)");
     cmd->add_option("--jobs", o->jobs, "parallel missions (default: the machine's cores)")->check(options::integer_in(1, 1024));
@@ -62,10 +62,14 @@ Run add_sweep(CLI::App& app) {
     options::add_wander_option(*cmd, o->wander);
     options::add_exit_home_option(*cmd, o->exit_home);
     cmd->add_option("--out", o->out, "JSON-lines file; seeds already in it are skipped")->required();
-    return [cmd, o]() -> int {
+    return [cmd, o, chart]() -> int {
         if (!cmd->parsed()) return -1;
         if (cmd->count("--jobs") == 0) o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        if (!o->scenario.empty()) o->faults = faults_over_scenario(*cmd, sim::load_scenario(o->scenario).faults, o->faults);
+        if (!o->scenario.empty()) {
+            const sim::Scenario sc = sim::load_scenario(o->scenario);
+            o->faults = faults_over_scenario(*cmd, sc.faults, o->faults);
+            o->chart = chart_for(*chart, o->chart, sc.chart, o->scenario);
+        }
         g_stop.store(false);
         auto* previous = std::signal(SIGINT, on_sigint);
         const bool tty = isatty(STDERR_FILENO) != 0;

@@ -15,6 +15,10 @@ using Run = std::function<int()>;
 
 // A chart name option shared by the subcommands: --chart paper|fixed.
 CLI::Option* add_chart_option(CLI::App& app, std::string& chart);
+// The chart to run a scenario with: --chart when given, else the scenario's
+// own `chart` (checked against the registry, naming the file), else `chart`.
+std::string chart_for(const CLI::Option& chart_option, const std::string& chart, const std::string& scenario_chart,
+                      const std::string& scenario_file);
 
 // --duration: simulated seconds of one mission, for sim and sweep alike: a
 // finite number in (0, 1e7], the range a scenario's duration_s may take too.

@@ -70,7 +70,8 @@ done
 head -1 "$tmp/f/results.csv" | grep -qx 'system,property,simulations,time,falsified,input,method,trial,seed' || fail "results.csv header"
 [ "$(grep -c ',yes,' "$tmp/f/results.csv")" -eq 2 ] || fail "results.csv: $(cat "$tmp/f/results.csv")"
 margin=$(sed -n 's/^# margin = \([-0-9.]*\) .*/\1/p' "$tmp/f/001-inside.toml")
-"$forager" sim --chart paper --scenario "$tmp/f/001-inside.toml" >"$tmp/sim" || fail "sim --scenario failed"
+# The scenario names its chart: sim runs paper without --chart.
+"$forager" sim --scenario "$tmp/f/001-inside.toml" >"$tmp/sim" || fail "sim --scenario failed"
 grep -q 'escaped at' "$tmp/sim" || fail "the replay does not escape: $(cat "$tmp/sim")"
 grep -q "inside=$(printf '%.3f' "$margin")" "$tmp/sim" || fail "the replay's margin differs from $margin: $(grep margins "$tmp/sim")"
 ls "$tmp/f" | grep -q '\.tmp$' && fail "temporary file left behind"
