@@ -36,6 +36,7 @@ gtest_discover_tests(forager_sim_tests DISCOVERY_TIMEOUT 60)
 # forager falsify's parts (missions in small spaces: a few seconds).
 add_executable(forager_falsify_tests falsify_test.cpp)
 target_link_libraries(forager_falsify_tests PRIVATE forager_falsify GTest::gtest_main forager_warnings)
+target_compile_definitions(forager_falsify_tests PRIVATE FORAGER_NEAR_LINE_SPACE="${CMAKE_CURRENT_SOURCE_DIR}/falsify/near-line-space.toml")
 gtest_discover_tests(forager_falsify_tests DISCOVERY_TIMEOUT 60)
 # The regression corpus: every scenario falsify found and we kept, replayed
 # against the verdict in its header; a changed verdict fails, naming the file.

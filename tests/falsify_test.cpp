@@ -20,25 +20,11 @@ using namespace forager;
 using namespace forager::falsify;
 
 namespace {
-// The paper's obstacle near the line (scenarios/obstacle-near-line.toml) with ranges around it.
-constexpr const char* kNearLine = R"(seed = 1
-duration_s = 30
-[arena]
-random_objects = [0, 3]
-[[obstacle]]
-x_cm = -20
-y_cm = [-30, -20]
-width_cm = 20
-depth_cm = 20
-height_cm = 10
-[robot]
-x_cm = -20
-y_cm = [-50, -44]
-heading_deg = [80, 100]
-)";
+// A small space in which paper leaves the area within seconds.
+const std::string kNearLine = FORAGER_NEAR_LINE_SPACE;
 
 struct Fixture {
-    sim::Space space = sim::parse_space(kNearLine, "near-line.toml");
+    sim::Space space = sim::load_space(kNearLine);
     std::unique_ptr<Chart> chart;
     RunSettings rs;
     explicit Fixture(const std::string& chart_name, const std::string& property = "inside")
@@ -49,6 +35,19 @@ std::string temp_dir(const std::string& name) {
     const auto p = std::filesystem::temp_directory_path() / ("forager-falsify-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(p);
     return p.string();
+}
+FalsifyOptions near_line_options(const std::string& name) {
+    FalsifyOptions opt;
+    opt.chart = "paper";
+    opt.out = temp_dir(name);
+    opt.space = kNearLine;
+    opt.properties = "inside";
+    opt.budget = 8;
+    opt.trials = 2;
+    opt.methods = {Method::Uniform, Method::Cem};
+    opt.flaky_seeds = 2;
+    opt.shrink_budget = 12;
+    return opt;
 }
 } // namespace
 
@@ -147,14 +146,9 @@ TEST(ScenarioWriter, WritesAWorldThatReadsBackTheSame) {
 }
 
 TEST(Artifacts, TheWrittenScenarioReplaysWithTheSameMarginAndTheReplayNamesAChangedVerdict) {
-    FalsifyOptions opt;
-    opt.chart = "paper";
-    opt.out = temp_dir("artifacts");
-    const std::string space_file = opt.out + "-space.toml";
-    std::ofstream(space_file) << kNearLine;
-    opt.space = space_file;
-    opt.properties = "inside";
+    FalsifyOptions opt = near_line_options("artifacts");
     opt.budget = 16;
+    opt.trials = 1;
     opt.methods = {Method::Uniform};
     opt.flaky_seeds = 4;
     opt.shrink_budget = 30;
@@ -176,7 +170,6 @@ TEST(Artifacts, TheWrittenScenarioReplaysWithTheSameMarginAndTheReplayNamesAChan
     EXPECT_FALSE(replay_scenarios(opt.out, 1)[0].as_expected());
     EXPECT_NE(format_replay(replay_scenarios(opt.out, 1)).find("VERDICT CHANGED"), std::string::npos);
     std::filesystem::remove_all(opt.out);
-    std::filesystem::remove(space_file);
 }
 
 TEST(Properties, TheCheckersListIsTheSimulatorsMonitors) {
@@ -184,13 +177,8 @@ TEST(Properties, TheCheckersListIsTheSimulatorsMonitors) {
 }
 
 TEST(FromChecker, ThePapersObstacleNearTheLineIsFoundAsTheCheckersBackoffRestart) {
-    FalsifyOptions opt;
-    opt.chart = "paper";
-    opt.out = temp_dir("leads");
-    const std::string space_file = opt.out + "-space.toml";
-    std::ofstream(space_file) << kNearLine;
-    opt.space = space_file;
-    opt.budget = 8;
+    FalsifyOptions opt = near_line_options("leads");
+    opt.trials = 1;
     opt.methods = {Method::Uniform};
     opt.flaky_seeds = 0;
     opt.shrink_budget = 10;
@@ -206,25 +194,8 @@ TEST(FromChecker, ThePapersObstacleNearTheLineIsFoundAsTheCheckersBackoffRestart
     EXPECT_TRUE(conflict->property.empty()); // not a run: nothing to search
     EXPECT_TRUE(std::filesystem::exists(opt.out + "/leads.txt"));
     std::filesystem::remove_all(opt.out);
-    std::filesystem::remove(space_file);
 }
 
-namespace {
-FalsifyOptions near_line_options(const std::string& name) {
-    FalsifyOptions opt;
-    opt.chart = "paper";
-    opt.out = temp_dir(name);
-    opt.space = opt.out + "-space.toml";
-    std::ofstream(opt.space) << kNearLine;
-    opt.properties = "inside";
-    opt.budget = 8;
-    opt.trials = 2;
-    opt.methods = {Method::Uniform, Method::Cem};
-    opt.flaky_seeds = 2;
-    opt.shrink_budget = 12;
-    return opt;
-}
-} // namespace
 
 TEST(Falsify, TheResultIsTheSameOnAnyNumberOfThreadsAndShards) {
     FalsifyOptions one = near_line_options("jobs1");
@@ -272,12 +243,14 @@ TEST(Falsify, AllReportsEveryPropertyAMissionViolates) {
 
 TEST(Falsify, ARunThatFailsLeavesNoFolderAndAFullFolderIsRefused) {
     FalsifyOptions opt = near_line_options("nothing");
+    opt.space = opt.out + "-space.toml";
     std::ofstream(opt.space) << "[arena]\nwidth_cm = [20, 30]\nrandom_objects = 9\n"; // nine objects never fit
     EXPECT_THROW(run_falsify(opt), std::runtime_error);
     EXPECT_FALSE(std::filesystem::exists(opt.out));
     std::filesystem::create_directories(opt.out);
     std::ofstream(opt.out + "/old.toml") << "x";
-    std::ofstream(opt.space) << kNearLine;
+    std::filesystem::remove(opt.space);
+    opt.space = kNearLine;
     EXPECT_THROW(run_falsify(opt), std::invalid_argument);
     EXPECT_TRUE(std::filesystem::exists(opt.out + "/old.toml"));
     std::filesystem::remove_all(opt.out);

@@ -44,22 +44,7 @@ timeout 60 "$forager" falsify --chart paper --space "$root/spaces/paper-family.t
 [ $? -eq 2 ] && grep -q "property" "$tmp/err" && [ ! -e "$tmp/out" ] || fail "no --property: $(cat "$tmp/err")"
 
 # A search that finds the paper's escape: exit 1 (a finding), its files, and sim replays it.
-cat >"$tmp/near-line.toml" <<'TOML'
-duration_s = 60
-[arena]
-random_objects = [0, 3]
-[[obstacle]]
-x_cm = -20
-y_cm = [-30, -20]
-width_cm = 20
-depth_cm = 20
-height_cm = 10
-[robot]
-x_cm = -20
-y_cm = [-50, -44]
-heading_deg = [80, 100]
-TOML
-"$forager" falsify --chart paper --space "$tmp/near-line.toml" --property inside --method uniform --trials 2 --budget 10 \
+"$forager" falsify --chart paper --space "$root/tests/falsify/near-line-space.toml" --property inside --method uniform --trials 2 --budget 10 \
   --flaky 3 --shrink-budget 20 --jobs 2 --out "$tmp/f" >"$tmp/summary" 2>"$tmp/err"
 rc=$?
 [ "$rc" -eq 1 ] || fail "falsify exited $rc, want 1 (violations found): $(cat "$tmp/err")"
