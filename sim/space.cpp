@@ -1,5 +1,7 @@
 #include "sim/space.hpp"
 
+#include "core/rng.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -212,6 +214,20 @@ std::string scenario_text(const Space& space, const std::vector<double>& values,
     std::string text = substitute(space, written, &seed_text);
     parse_scenario(text, space.name); // throws when this point is no valid world
     return text;
+}
+
+std::string scenario_at_seed(const Space& space, std::uint64_t seed) {
+    Rng r = Rng::seeded(seed, 7001); // a stream of its own: the layout and noise streams stay as they are
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+        std::vector<double> values;
+        for (const Dimension& d : space.dims) values.push_back(d.lo + r.unit() * (d.hi - d.lo));
+        try {
+            return scenario_text(space, values, seed);
+        } catch (const ScenarioError&) {
+            // no world here: draw again
+        }
+    }
+    throw ScenarioError(space.name + ": seed " + std::to_string(seed) + " drew no valid world in 1000 points of the space");
 }
 
 } // namespace forager::sim

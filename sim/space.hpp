@@ -51,6 +51,12 @@ Space load_space(const std::string& path);
 // NaN, or `seed` is above 2^63-1 (a TOML integer cannot hold it).
 std::string scenario_text(const Space& space, const std::vector<double>& values, std::uint64_t seed);
 
+// The world `seed` draws from the space (forager sweep --space): each range
+// uniform from the seed's own stream, drawn again until the point is a world
+// (at most 1000 times), with `seed` as its layout and noise seed. Throws
+// ScenarioError, naming the space, when no draw is a world.
+std::string scenario_at_seed(const Space& space, std::uint64_t seed);
+
 // The number as it is written into a scenario: it parses back to the same double.
 std::string format_value(double v, bool integer);
 

@@ -12,6 +12,7 @@
 
 #include "sim/report.hpp"
 #include "sim/scenario.hpp"
+#include "sim/space.hpp"
 
 namespace forager::sim {
 
@@ -67,15 +68,18 @@ std::vector<std::uint64_t> seeds_to_run(const SweepOptions& opt, const std::set<
 
 // One seed's mission, as its JSON line: the report plus what tells sweeps apart.
 std::string mission_line(const SweepOptions& opt, std::uint64_t seed, const std::string& faults, const std::string& strategy) {
-    Scenario sc = opt.scenario.empty() ? default_scenario(seed) : load_scenario(opt.scenario, &seed);
+    Scenario sc = !opt.space.empty()      ? parse_scenario(scenario_at_seed(load_space(opt.space), seed), opt.space)
+                  : opt.scenario.empty() ? default_scenario(seed)
+                                         : load_scenario(opt.scenario, &seed);
     if (opt.wander) sc.params.wander = *opt.wander;
     if (opt.exit_home) sc.params.exit_home = *opt.exit_home;
     MissionOptions mo;
     mo.chart = opt.chart;
     mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
     mo.faults = opt.faults;
+    if (!opt.space.empty() && !opt.faults.any()) mo.faults = sc.faults; // the point's own, unless the command line says
     nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
-    j["scenario"] = opt.scenario;
+    j["scenario"] = opt.space.empty() ? opt.scenario : opt.space; // a space's missions group under its file
     j["duration_s"] = mo.duration_s;
     j["faults"] = faults;
     j["strategy"] = strategy;
@@ -106,9 +110,10 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
         throw std::invalid_argument("--shard: I/N needs 1 <= I <= N");
     const std::string faults = faults_label(opt.faults);
     const std::string strategy = strategy_label(opt.wander, opt.exit_home);
-    const std::vector<std::uint64_t> todo = seeds_to_run(opt, seeds_done(opt.out, opt.chart, opt.scenario, faults, strategy));
+    const std::vector<std::uint64_t> todo = seeds_to_run(opt, seeds_done(opt.out, opt.chart, opt.space.empty() ? opt.scenario : opt.space, faults, strategy));
     // Loading the scenario once, up front, reports a bad file before any work.
     if (!opt.scenario.empty()) load_scenario(opt.scenario);
+    if (!opt.space.empty()) load_space(opt.space);
 
     std::ofstream out(opt.out, std::ios::binary | std::ios::app);
     if (!out) throw std::runtime_error("cannot write '" + opt.out + "'");

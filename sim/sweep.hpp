@@ -16,6 +16,7 @@ struct SweepOptions {
     std::uint64_t first_seed = 1, last_seed = 1; // inclusive
     std::string chart = "fixed";
     std::string scenario;  // empty: the built-in mission
+    std::string space;     // a search space (sim/space.hpp): each seed runs the world it draws from it (sim::scenario_at_seed)
     double duration_s = 0; // 0: the scenario's
     int jobs = 1;
     int shard_index = 1, shard_count = 1; // --shard I/N: seeds first + (I-1), first + (I-1) + N, ...

@@ -87,14 +87,17 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
                     return x.chart == chart && x.scenario == scenario && x.faults == faults && x.strategy == strategy;
                 });
                 if (g == groups.end())
-                    g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, 0, {}});
+                    g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, {}, 0, {}});
                 ++g->missions;
                 const int delivered = j["delivered"].get<int>(), objects = j["objects"].get<int>();
                 g->delivered += delivered;
                 g->objects += objects;
                 bool failed = delivered < objects;
                 std::set<std::string> kinds;
-                for (const auto& f : j["failures"]) kinds.insert(f.at("kind").get<std::string>());
+                for (const auto& f : j["failures"]) {
+                    kinds.insert(f.at("kind").get<std::string>());
+                    ++g->failures_of[f.at("kind").get<std::string>()];
+                }
                 for (const auto& k : kinds) {
                     ++g->missions_with[k];
                     failed = failed || k == "escaped" || k == "stuck" || k == "battery-stop";
@@ -133,6 +136,11 @@ std::string format_sweeps(const std::vector<SweepGroup>& groups) {
         std::snprintf(buf, sizeof buf,
                       "  per-object time: mean %.0f s +- %.0f (95%% CI), median %.0f s, p90 %.0f s, n = %zu   (paper, Table 2: mean %.0f s, n = 9)\n",
                       s.mean, s.ci95, s.median, s.p90, s.n, kPaperAverage);
+        o << buf;
+        const auto count = [&g](const char* kind) { return g.failures_of.count(kind) ? g.failures_of.at(kind) : 0L; };
+        std::snprintf(buf, sizeof buf, "  objects that ended over the line: %ld of %ld (%.1f%%); re-collections: %.2f per mission\n",
+                      count("lost"), g.objects, 100.0 * static_cast<double>(count("lost")) / static_cast<double>(std::max(1L, g.objects)),
+                      static_cast<double>(count("re-collected")) / std::max(1, g.missions));
         o << buf;
         o << "  failures:";
         if (g.missions_with.empty()) o << " none";

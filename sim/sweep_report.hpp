@@ -13,6 +13,7 @@ struct SweepGroup {
     int complete = 0; // every object delivered, no escape, stuck or battery stop
     long delivered = 0, objects = 0;
     std::map<std::string, int> missions_with; // failure kind -> missions that had it
+    std::map<std::string, long> failures_of;  // failure kind -> how many there were (lost: objects, re-collected: grasps)
     std::vector<double> collection_s;         // every delivered object's time
     int missions_with_rows = 0;               // missions whose line has per-row counts ("rows")
     std::vector<int> missions_fired;          // per chart row (ChartGraph::rows index): missions in which it fired

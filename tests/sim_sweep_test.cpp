@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "sim/scenario.hpp"
+#include "sim/space.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"
 #include "statecharts/charts.hpp"
@@ -212,5 +214,33 @@ TEST(SweepReport, SweepLinesCarryRowCountsAndMargins) {
     EXPECT_GT(fired, 10); // a minute of searching, grasping and turning
     const std::string text = slurp(out);
     EXPECT_NE(text.find("\"margins\":{\"battery-home\":"), std::string::npos) << text.substr(0, 300);
+    std::remove(out.c_str());
+}
+
+TEST(Sweep, OverASpaceEachSeedRunsTheWorldItDraws) {
+    const std::string space = std::string(FORAGER_SCENARIOS) + "/../spaces/paper-family.toml";
+    const Space sp = load_space(space);
+    // The seed decides the world: the same seed, the same text; another seed, another arena.
+    EXPECT_EQ(scenario_at_seed(sp, 11), scenario_at_seed(sp, 11));
+    const Scenario a = parse_scenario(scenario_at_seed(sp, 11), space), b = parse_scenario(scenario_at_seed(sp, 12), space);
+    EXPECT_NE(a.arena.width, b.arena.width);
+    EXPECT_GE(a.arena.width, 12.0);
+    EXPECT_LE(a.arena.width, 24.0);
+    EXPECT_EQ(a.params.seed, 11u);
+    const std::string out = temp_path("space.jsonl");
+    std::remove(out.c_str());
+    const std::atomic<bool> stop{false};
+    SweepOptions o;
+    o.first_seed = 11;
+    o.last_seed = 12;
+    o.duration_s = 20;
+    o.space = space;
+    o.out = out;
+    ASSERT_EQ(run_sweep(o, stop, nullptr), 2u);
+    EXPECT_EQ(run_sweep(o, stop, nullptr), 0u) << "a space's seeds resume like a scenario's";
+    const auto groups = read_sweeps({out});
+    ASSERT_EQ(groups.size(), 1u);
+    EXPECT_EQ(groups[0].scenario, space);
+    EXPECT_EQ(groups[0].objects, static_cast<long>(a.arena.objects.size() + b.arena.objects.size()));
     std::remove(out.c_str());
 }

@@ -46,7 +46,10 @@ Run add_sweep(CLI::App& app) {
            "seed range A-B (inclusive)")
         ->required();
     auto* chart = add_chart_option(*cmd, o->chart);
-    cmd->add_option("--scenario", o->scenario, "a TOML scenario file; default: the paper's mission")->check(CLI::ExistingFile);
+    auto* scenario = cmd->add_option("--scenario", o->scenario, "a TOML scenario file; default: the paper's mission")->check(CLI::ExistingFile);
+    cmd->add_option("--space", o->space, "a search space (spaces/*.toml): each seed runs the world it draws from it (held-out arenas)")
+        ->check(CLI::ExistingFile)
+        ->excludes(scenario);
     add_duration_option(*cmd, o->duration_s, "simulated seconds per mission (default: the scenario's)");
     cmd->add_option("--jobs", o->jobs, "parallel missions (default: the machine's cores)")->check(options::integer_in(1, 1024));
     cmd->add_option_function<std::string>(
