@@ -71,16 +71,20 @@ std::string scenario_file(const FalsifyOptions& opt, const Reported& r) {
     return h.str() + with_top_level(r.shrunk.text, "chart", "\"" + opt.chart + "\"");
 }
 
-void write_failure(const FalsifyOptions& opt, const RunSettings& rs, const Reported& r) {
-    const std::string text = scenario_file(opt, r);
-    write_file_atomic(path_in(opt, r.file + ".toml"), text);
-    if (!r.counterexample_json.empty()) write_file_atomic(path_in(opt, r.file + "-counterexample.json"), r.counterexample_json);
+sim::MissionOptions failure_outputs(const FalsifyOptions& opt, const Reported& r) {
     sim::MissionOptions extra;
     extra.trace_csv = path_in(opt, r.file + ".csv");
     extra.record_every_s = 0.1;
-    Outcome o = evaluate(text, path_in(opt, r.file + ".toml"), rs, &extra);
-    o.result.recording.title = "forager sim --chart " + opt.chart + " --scenario " + r.file + ".toml"; // its name alone: the same picture in any folder
-    write_file_atomic(path_in(opt, r.file + ".svg"), sim::mission_svg(o.result.recording));
+    extra.keep_predicates = true;
+    return extra;
+}
+
+void write_failure(const FalsifyOptions& opt, const Reported& r, const Outcome& last) {
+    write_file_atomic(path_in(opt, r.file + ".toml"), scenario_file(opt, r));
+    if (!r.counterexample_json.empty()) write_file_atomic(path_in(opt, r.file + "-counterexample.json"), r.counterexample_json);
+    sim::Recording rec = last.result.recording;
+    rec.title = "forager sim --chart " + opt.chart + " --scenario " + r.file + ".toml"; // its name alone: the same picture in any folder
+    write_file_atomic(path_in(opt, r.file + ".svg"), sim::mission_svg(rec));
 }
 
 void write_results(const FalsifyOptions& opt, const FalsifyResult& res) {

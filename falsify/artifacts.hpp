@@ -29,9 +29,13 @@ Header read_header(const std::string& text, const std::string& file);
 // The scenario file's text: the header, then the shrunk scenario.
 std::string scenario_file(const FalsifyOptions& opt, const Reported& r);
 
-// Writes NNN-PROPERTY.toml, .csv, .svg (and the counterexample) into opt.out (the mission is run
-// once more, with its trace and recording).
-void write_failure(const FalsifyOptions& opt, const RunSettings& rs, const Reported& r);
+// What the shrunk mission's last run keeps: its trace (written as
+// opt.out/NNN-PROPERTY.csv when the mission ends), its recording and its predicates.
+sim::MissionOptions failure_outputs(const FalsifyOptions& opt, const Reported& r);
+
+// Writes NNN-PROPERTY.toml, .svg (from `last`, the run failure_outputs asked
+// for) and a chart-logic failure's counterexample into opt.out.
+void write_failure(const FalsifyOptions& opt, const Reported& r, const Outcome& last);
 
 // results.csv and summary.txt.
 void write_results(const FalsifyOptions& opt, const FalsifyResult& res);

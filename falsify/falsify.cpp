@@ -39,19 +39,17 @@ std::size_t window_ticks(const sim::Margin& m, double control_dt) {
     return static_cast<std::size_t>(seconds / control_dt);
 }
 
-// Replays the shrunk mission's predicates through the checker's model of the chart.
-void classify(const verify::AbstractModel& model, const FalsifyOptions& opt, const RunSettings& rs, Reported& r) {
+// Replays the shrunk mission's predicates (`o`, kept) through the checker's model of the chart.
+void classify(const verify::AbstractModel& model, const RunSettings& rs, const Outcome& o, Reported& r) {
     if (rs.properties[static_cast<std::size_t>(r.found.property)].row >= 0) {
         r.verdict.summary = "a coverage goal, not a failure";
         return;
     }
-    sim::MissionOptions extra;
-    extra.keep_predicates = true;
-    const Outcome o = evaluate(r.shrunk.text, opt.space, rs, &extra);
+    const double dt = sim::MissionOptions{}.control_dt; // evaluate() runs every mission at the default tick
     const sim::Margin* m = o.result.margin(r.property);
-    const auto tick = static_cast<std::size_t>(std::llround(m->t / extra.control_dt));
+    const auto tick = static_cast<std::size_t>(std::llround(m->t / dt));
     const std::size_t at = std::min(tick, o.result.predicates.empty() ? 0 : o.result.predicates.size() - 1);
-    r.verdict = model.classify(o.result.predicates, at, window_ticks(*m, extra.control_dt), r.property);
+    r.verdict = model.classify(o.result.predicates, at, window_ticks(*m, dt), r.property);
     if (r.verdict.cls != verify::FailureClass::ChartLogic || r.verdict.counterexample.steps.empty()) return;
     const ChartGraph& g = *rs.graph;
     r.counterexample = verify::format(r.verdict.counterexample, g, model.report().initial_leaf);
@@ -131,8 +129,11 @@ Reported report_violation(const sim::Space& space, const RunSettings& rs, const 
     r.shrunk = shrink(space, rs, r.found, opt.duration_s, opt.shrink_budget);
     r.margin = property_detail(rs.properties[static_cast<std::size_t>(f.property)], r.shrunk.outcome.result, *rs.graph);
     measure_flakiness(opt, rs, r);
-    classify(model, opt, rs, r);
-    write_failure(opt, rs, r);
+    // The shrunk mission once more, with its trace, recording and predicates: for the class and the files.
+    const sim::MissionOptions extra = failure_outputs(opt, r);
+    const Outcome last = evaluate(r.shrunk.text, opt.space, rs, &extra);
+    classify(model, rs, last, r);
+    write_failure(opt, r, last);
     return r;
 }
 } // namespace
