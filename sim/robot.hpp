@@ -14,6 +14,7 @@ struct RobotSpec {
     double max_traction_n = 4.0;  // beyond this the wheels slip (pushed hard)
     // Sensors in the body frame (x forward, y left), from the body centre.
     double floor_sensor_x = 0.85;  // floor light sensor, front centre, looking down
+    double floor_sensor_y = 0.0;   // ... and its offset to the left (negative: right)
     double jaws_depth = 0.6;       // gripper opening in front of the body ...
     double jaws_half_width = 0.45; // ... 9 cm wide
     double bumper_depth = 0.2;     // touch bumpers at the front corners, beside the jaws

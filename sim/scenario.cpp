@@ -246,6 +246,7 @@ void read_robot(TableReader& r, RobotSpec& s, Arena& a) {
     r.number("motor_tau_s", s.motor_tau_s, 0.001, 10);
     r.number("max_traction_n", s.max_traction_n, 0.01, 1000);
     r.number("floor_sensor_cm", s.floor_sensor_x, -50, 50, kCm);
+    r.number("floor_sensor_left_cm", s.floor_sensor_y, -50, 50, kCm);
     r.number("us_half_angle_deg", s.us_half_angle_deg, 0, 90);
     r.number("touch_force_n", s.touch_force_n, 0, 100);
     r.integer("us_rays", s.us_rays, 1, 64);

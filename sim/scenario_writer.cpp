@@ -74,6 +74,7 @@ void write_robot(std::ostringstream& o, const Arena& a, const RobotSpec& s) {
     put(o, "motor_tau_s", s.motor_tau_s);
     put(o, "max_traction_n", s.max_traction_n);
     put_cm(o, "floor_sensor_cm", s.floor_sensor_x);
+    put_cm(o, "floor_sensor_left_cm", s.floor_sensor_y);
     put(o, "us_half_angle_deg", s.us_half_angle_deg);
     put(o, "touch_force_n", s.touch_force_n);
     put_int(o, "us_rays", s.us_rays);

@@ -215,7 +215,7 @@ bool World::might_echo(Vec from, double dx, double dy, double length) const {
 
 Readings World::sense() {
     Readings r;
-    r.floor_light = std::clamp(floor_light_at(to_world(spec_.floor_sensor_x, 0)) + gaussian(noise_, spec_.light_noise), 0.0, 100.0);
+    r.floor_light = std::clamp(floor_light_at(to_world(spec_.floor_sensor_x, spec_.floor_sensor_y)) + gaussian(noise_, spec_.light_noise), 0.0, 100.0);
 
     bool seen = false;
     for (std::size_t i = 0; i < objects_.size() && !seen; ++i) seen = in_jaws(object(i));
