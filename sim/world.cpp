@@ -30,16 +30,25 @@ void add_box(b2Body* body, double hx, double hy, Vec centre, Kind kind, bool sen
     body->CreateFixture(&fd);
 }
 
-// Nearest hit of a ray on the hive or an obstacle (what the ultrasonic sensor sees).
-struct SonarRay : b2RayCastCallback {
+// Nearest hit of a ray on the hive or a tall obstacle (what the ultrasonic
+// sensor sees), as a fraction of the ray (1: none). Those are the ground body's
+// echoing fixtures: each gets the b2Fixture::RayCast that b2World::RayCast
+// would call for it, without walking the broad phase through every object and
+// the robot's own fixtures on the way (the nearest hit is the same, bit for bit).
+float sonar_fraction(const b2Body* ground, b2Vec2 from, b2Vec2 to) {
+    b2RayCastInput input;
+    input.p1 = from;
+    input.p2 = to;
+    input.maxFraction = 1.0f;
     float fraction = 1.0f;
-    float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
+    for (const b2Fixture* f = ground->GetFixtureList(); f; f = f->GetNext()) {
         const auto k = kind_of(f);
-        if (k != kHive && k != kTallObstacle) return -1.0f;
-        fraction = std::min(fraction, frac);
-        return frac;
+        if (k != kHive && k != kTallObstacle) continue;
+        b2RayCastOutput out;
+        if (f->RayCast(&out, input, 0)) fraction = std::min(fraction, out.fraction);
     }
-};
+    return fraction;
+}
 } // namespace
 
 double gaussian(Rng& r, double sd) {
@@ -232,9 +241,8 @@ Readings World::sense() {
         if (!might_echo(eye, ch * ray_dir.c - sh * ray_dir.s, sh * ray_dir.c + ch * ray_dir.s, range)) continue;
         const double a = heading + ray_dir.offset;
         const double dx = std::cos(a), dy = std::sin(a);
-        SonarRay ray;
-        world_->RayCast(&ray, v2(eye), v2({eye.x + range * dx, eye.y + range * dy}));
-        nearest = std::min(nearest, static_cast<double>(ray.fraction));
+        const float fraction = sonar_fraction(ground_, v2(eye), v2({eye.x + range * dx, eye.y + range * dy}));
+        nearest = std::min(nearest, static_cast<double>(fraction));
     }
     r.ultrasonic_cm = nearest >= 1.0 ? 255.0 : std::clamp(nearest * range * 10.0 + gaussian(noise_, spec_.us_noise_cm), 0.0, 255.0);
 
