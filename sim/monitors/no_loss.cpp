@@ -1,6 +1,7 @@
 #include "sim/monitors/no_loss.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace forager::sim {
@@ -14,12 +15,16 @@ double NoLossMonitor::value(Vec p) const {
 bool NoLossMonitor::on_step(const Step& step, MissionResult&) {
     const std::size_t n = step.world.object_count();
     if (at_.size() != n) {
-        at_.assign(n, Vec{});
+        const double nowhere = std::numeric_limits<double>::quiet_NaN(); // equal to no position
+        at_.assign(n, Vec{nowhere, nowhere});
         out_since_.assign(n, -1);
     }
     end_t_ = step.t;
     for (std::size_t i = 0; i < n; ++i) {
-        at_[i] = step.world.object(i);
+        // An object that has not moved (most lie still, asleep in Box2D) keeps its depth.
+        const Vec p = step.world.object(i);
+        if (p.x == at_[i].x && p.y == at_[i].y) continue;
+        at_[i] = p;
         const bool out = value(at_[i]) < 0;
         if (!out) out_since_[i] = -1;
         else if (out_since_[i] < 0) out_since_[i] = step.t;
