@@ -6,6 +6,12 @@
 #include <string>
 
 namespace forager::sim {
+namespace {
+// std::hypot of x, y >= 0, without the call when one is 0: hypot(x, +-0) is
+// fabs(x) (C99 Annex F), so the value is the same bit for bit. A body corner
+// is in the rectangle's corner region (both positive) only near its corners.
+double hypot_fast(double x, double y) { return y == 0 ? std::fabs(x) : x == 0 ? std::fabs(y) : std::hypot(x, y); }
+} // namespace
 
 double corner_depth(Pose at, double hl, double hw, double half_w, double half_h) {
     const double c = std::cos(at.heading), s = std::sin(at.heading);
@@ -15,7 +21,7 @@ double corner_depth(Pose at, double hl, double hw, double half_w, double half_h)
             // The rectangle's signed distance at the corner, turned inward.
             const double qx = std::abs(at.x + c * u - s * v) - half_w;
             const double qy = std::abs(at.y + s * u + c * v) - half_h;
-            const double sdf = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
+            const double sdf = hypot_fast(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
             best = std::max(best, -sdf);
         }
     return best;
