@@ -1,6 +1,8 @@
 #pragma once
 // battery-stop: the chart reached Stopped (the battery ran low and the robot
 // went home to stop for good). Reported once, when it first happens.
+#include <string>
+
 #include "sim/parts/part.hpp"
 
 namespace forager::sim {
@@ -12,6 +14,8 @@ public:
 
 private:
     bool reported_ = false;
+    const std::string* leaf_ = nullptr; // the leaf of the last tick (its path, owned by the chart's graph)
+    bool stopped_ = false;              // whether that path is in Stopped (found once per leaf)
 };
 
 } // namespace forager::sim

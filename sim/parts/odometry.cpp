@@ -7,7 +7,12 @@
 namespace forager::sim {
 
 void Odometry::on_tick(const Tick& tick, MissionResult& res) {
-    res.time_in[top_state(tick.controller.state_path())] += control_dt_;
+    const std::string& path = tick.controller.state_path();
+    if (&path != leaf_) {
+        leaf_ = &path;
+        slot_ = &res.time_in[top_state(path)]; // std::map: the slot stays where it is
+    }
+    *slot_ += control_dt_;
 }
 
 bool Odometry::on_step(const Step& step, MissionResult& res) {
