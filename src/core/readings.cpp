@@ -14,10 +14,14 @@ std::optional<std::string> check(const char* name, double v, double lo, double h
 } // namespace
 
 std::optional<std::string> invalid_reading(const Readings& r) {
-    if (auto e = check("floor_light", r.floor_light, 0, 100)) return e;
-    if (auto e = check("gripper_light", r.gripper_light, 0, 100)) return e;
-    if (auto e = check("ultrasonic_cm", r.ultrasonic_cm, 0, 255)) return e;
-    if (auto e = check("battery_mv", r.battery_mv, 0, 20000)) return e;
+    // Checked on every control tick: the in-range test alone first (NaN fails it),
+    // the message built only for the first reading that fails.
+    const struct { const char* name; double v, lo, hi; } readings[] = {{"floor_light", r.floor_light, 0, 100},
+                                                                       {"gripper_light", r.gripper_light, 0, 100},
+                                                                       {"ultrasonic_cm", r.ultrasonic_cm, 0, 255},
+                                                                       {"battery_mv", r.battery_mv, 0, 20000}};
+    for (const auto& c : readings)
+        if (!(c.v >= c.lo && c.v <= c.hi)) return check(c.name, c.v, c.lo, c.hi);
     return std::nullopt;
 }
 
