@@ -35,7 +35,13 @@ EscapedMonitor::EscapedMonitor(double grace_s, const Arena& arena, const RobotSp
 bool EscapedMonitor::on_step(const Step& step, MissionResult& res) {
     // This step's depth; its sign is World::escaped's (the body's exact overlap).
     const bool out = step.world.escaped();
-    const double depth = corner_depth(step.pose, half_l_, half_b_, half_w_, half_h_);
+    // A robot that has not moved (it rests a quarter of the mission) keeps its depth.
+    const Pose& p = step.pose;
+    if (!(p.x == depth_at_.x && p.y == depth_at_.y && p.heading == depth_at_.heading)) {
+        depth_ = corner_depth(p, half_l_, half_b_, half_w_, half_h_);
+        depth_at_ = p;
+    }
+    const double depth = depth_;
     const double d = out ? std::min(depth, -1e-9) : std::max(depth, 0.0);
     if (!out) outside_since_ = -1;
     else if (outside_since_ < 0) outside_since_ = step.t;

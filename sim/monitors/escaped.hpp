@@ -7,6 +7,7 @@
 // the property's value is the largest d over the last escape_grace_s, divided
 // by the robot's length: negative exactly when the robot stayed out that long.
 #include <deque>
+#include <limits>
 #include <utility>
 
 #include "sim/parts/part.hpp"
@@ -29,6 +30,9 @@ private:
     double half_w_, half_h_;    // the rectangle of the line's outer edge that World::escaped tests
     double half_l_, half_b_;    // the robot's body: half its length, half its width
     double outside_since_ = -1; // when the robot was last seen leaving the area (-1: inside)
+    // Where the robot was when depth_ was computed (NaN: equal to no pose), and corner_depth there.
+    Pose depth_at_{std::numeric_limits<double>::quiet_NaN(), 0, 0};
+    double depth_ = 0; // corner_depth at depth_at_
     std::deque<double> window_; // step times from the window's start on: the latest t0 with t - t0 >= grace
     std::deque<std::pair<double, double>> maxima_; // (t, d) of the window, d decreasing: its largest d first
 };
