@@ -11,13 +11,22 @@
 namespace forager::sim {
 namespace {
 double dist(Vec a, Vec b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// dist(a, b) < r, with hypot only where the squared distance is within 1e-9 of
+// r squared (both are within a few ulp of exact): the same answer, cheaper.
+bool closer(Vec a, Vec b, double r) {
+    const double dx = a.x - b.x, dy = a.y - b.y;
+    const double d2 = dx * dx + dy * dy, r2 = r * r;
+    if (d2 < r2 * (1 - 1e-9)) return true;
+    if (d2 > r2 * (1 + 1e-9)) return false;
+    return std::hypot(dx, dy) < r;
+}
 } // namespace
 
 Confinement confinement(const std::deque<std::pair<double, Vec>>& recent, const Arena& arena, double radius) {
     if (recent.empty()) return Confinement::None;
     bool in_place = true, at_home = true;
     for (const auto& q : recent) {
-        in_place = in_place && dist(q.second, recent.front().second) < radius;
+        in_place = in_place && closer(q.second, recent.front().second, radius);
         at_home = at_home && in_home_area(arena, q.second);
     }
     return in_place ? Confinement::InPlace : at_home ? Confinement::AtHome : Confinement::None;
@@ -32,7 +41,7 @@ Confined confined_tail(const std::deque<std::pair<double, Vec>>& recent, const A
     // (newest first: a roaming robot fails at once).
     const auto all_near = [&](std::size_t k) {
         for (std::size_t j = recent.size() - 1; j > k; --j)
-            if (!(dist(recent[j].second, recent[k].second) < radius)) return false;
+            if (!closer(recent[j].second, recent[k].second, radius)) return false;
         return true;
     };
     std::size_t place = 0;

@@ -16,7 +16,8 @@ void Odometry::on_tick(const Tick& tick, MissionResult& res) {
 }
 
 bool Odometry::on_step(const Step& step, MissionResult& res) {
-    res.distance_dm += std::hypot(step.pose.x - last_.x, step.pose.y - last_.y);
+    const double dx = step.pose.x - last_.x, dy = step.pose.y - last_.y;
+    if (dx != 0 || dy != 0) res.distance_dm += std::hypot(dx, dy); // a resting robot adds hypot(0, 0) = 0
     last_ = {step.pose.x, step.pose.y};
     return false;
 }
