@@ -6,6 +6,12 @@
 #include <string>
 
 namespace forager::sim {
+namespace {
+// std::hypot of x, y >= 0, without the call when one is 0: hypot(x, +-0) is
+// fabs(x) (C99 Annex F), so the value is the same bit for bit. A body corner
+// is in the rectangle's corner region (both positive) only near its corners.
+double hypot_fast(double x, double y) { return y == 0 ? std::fabs(x) : x == 0 ? std::fabs(y) : std::hypot(x, y); }
+} // namespace
 
 double corner_depth(Pose at, double hl, double hw, double half_w, double half_h) {
     const double c = std::cos(at.heading), s = std::sin(at.heading);
@@ -15,7 +21,7 @@ double corner_depth(Pose at, double hl, double hw, double half_w, double half_h)
             // The rectangle's signed distance at the corner, turned inward.
             const double qx = std::abs(at.x + c * u - s * v) - half_w;
             const double qy = std::abs(at.y + s * u + c * v) - half_h;
-            const double sdf = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
+            const double sdf = hypot_fast(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
             best = std::max(best, -sdf);
         }
     return best;
@@ -29,7 +35,13 @@ EscapedMonitor::EscapedMonitor(double grace_s, const Arena& arena, const RobotSp
 bool EscapedMonitor::on_step(const Step& step, MissionResult& res) {
     // This step's depth; its sign is World::escaped's (the body's exact overlap).
     const bool out = step.world.escaped();
-    const double depth = corner_depth(step.pose, half_l_, half_b_, half_w_, half_h_);
+    // A robot that has not moved (it rests a quarter of the mission) keeps its depth.
+    const Pose& p = step.pose;
+    if (!(p.x == depth_at_.x && p.y == depth_at_.y && p.heading == depth_at_.heading)) {
+        depth_ = corner_depth(p, half_l_, half_b_, half_w_, half_h_);
+        depth_at_ = p;
+    }
+    const double depth = depth_;
     const double d = out ? std::min(depth, -1e-9) : std::max(depth, 0.0);
     if (!out) outside_since_ = -1;
     else if (outside_since_ < 0) outside_since_ = step.t;

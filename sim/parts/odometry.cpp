@@ -7,11 +7,17 @@
 namespace forager::sim {
 
 void Odometry::on_tick(const Tick& tick, MissionResult& res) {
-    res.time_in[top_state(tick.controller.state_path())] += control_dt_;
+    const std::string& path = tick.controller.state_path();
+    if (&path != leaf_) {
+        leaf_ = &path;
+        slot_ = &res.time_in[top_state(path)]; // std::map: the slot stays where it is
+    }
+    *slot_ += control_dt_;
 }
 
 bool Odometry::on_step(const Step& step, MissionResult& res) {
-    res.distance_dm += std::hypot(step.pose.x - last_.x, step.pose.y - last_.y);
+    const double dx = step.pose.x - last_.x, dy = step.pose.y - last_.y;
+    if (dx != 0 || dy != 0) res.distance_dm += std::hypot(dx, dy); // a resting robot adds hypot(0, 0) = 0
     last_ = {step.pose.x, step.pose.y};
     return false;
 }
