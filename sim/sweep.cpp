@@ -50,7 +50,11 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
 }
 
 std::string strategy_label(const std::optional<WanderMode>& wander, const std::optional<ExitMode>& exit_home) {
-    std::string s = wander && *wander == WanderMode::RandomMoves ? "wander=random-moves" : "";
+    std::string s;
+    if (wander && *wander == WanderMode::RandomMoves) s = "wander=random-moves";
+    if (wander && *wander == WanderMode::Ballistic) s = "wander=ballistic";
+    if (wander && *wander == WanderMode::Persistent) s = "wander=persistent";
+    if (wander && *wander == WanderMode::Levy) s = "wander=levy";
     if (exit_home && *exit_home == ExitMode::EdgeFollow)
         s += (s.empty() ? "" : " ") + std::string("exit-home=") + exit_mode_name(*exit_home);
     return s;

@@ -21,7 +21,7 @@ struct SweepOptions {
     int jobs = 1;
     int shard_index = 1, shard_count = 1; // --shard I/N: seeds first + (I-1), first + (I-1) + N, ...
     Faults faults;
-    std::optional<WanderMode> wander; // overrides the scenario's (the paper's two wandering strategies)
+    std::optional<WanderMode> wander; // overrides the scenario's (the paper's two wandering strategies or forager's three)
     std::optional<ExitMode> exit_home; // likewise
     std::string out;                      // JSON lines, appended
 };
@@ -37,7 +37,8 @@ struct SweepProgress {
 std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario,
                                    const std::string& faults = "", const std::string& strategy = "");
 
-// "wander=random-moves exit-home=edge-follow" ("" for the paper's final strategies).
+// "wander=random-moves exit-home=edge-follow" ("" for the paper's final strategies;
+// wander=ballistic, persistent or levy for forager's).
 std::string strategy_label(const std::optional<WanderMode>& wander, const std::optional<ExitMode>& exit_home);
 
 // Runs the missions not yet in `out`, appending their lines in seed order.

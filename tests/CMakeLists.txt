@@ -25,6 +25,11 @@ target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:fora
 add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
 
+# forager's search strategies (--wander ballistic|persistent|levy): the core alone, seconds to build.
+add_executable(forager_wander_tests wander_test.cpp)
+target_link_libraries(forager_wander_tests PRIVATE forager_core GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_wander_tests DISCOVERY_TIMEOUT 60)
+
 # The simulated world.
 add_executable(forager_sim_tests sim_world_test.cpp sim_scenario_test.cpp sim_sweep_test.cpp sim_picture_test.cpp
   sim_faults_test.cpp sim_space_test.cpp)

@@ -6,8 +6,12 @@
 namespace forager {
 
 // How Wandering moves (paper, section 4, "Wandering Strategy"): first random
-// forward, left and right moves; finally random power on each motor.
-enum class WanderMode : std::uint8_t { MotorPower, RandomMoves };
+// forward, left and right moves; finally random power on each motor. forager
+// adds three search strategies from the literature (docs/strategies.md):
+// Ballistic (straight runs, a random bounce off the line: Poll & Kilpatrick
+// 2016), Persistent (exponential runs, then a random turn: Tejedor, Voituriez &
+// Benichou 2012) and Levy (truncated power-law runs, the same turns).
+enum class WanderMode : std::uint8_t { MotorPower, RandomMoves, Ballistic, Persistent, Levy };
 
 // How the robot leaves home after a release or a rest (paper, section 4, "Exit
 // Home Strategy"): first edge following for a while, finally back off and turn.
@@ -47,6 +51,14 @@ struct Params {
     int wander_max_power = 50;    //   [min, max] ...
     double wander_period_s = 1.0; //   ... and draws again after this long
     WanderMode wander = WanderMode::MotorPower; // the paper's final strategy
+    int wander_run_power = 30;          // Ballistic, Persistent, Levy: both wheels on a run (straight_power's speed)
+    int wander_bounce_min_power = 10;   // Ballistic: Search's avoid turns turn_s at a power drawn from [min, ...
+    int wander_bounce_max_power = 40;   //   ... max] (about 45-190 degrees in the simulator), the random bounce
+    double wander_run_mean_s = 4.0;     // Persistent: mean of the exponential run durations
+    double wander_levy_alpha = 1.5;     // Levy: tail exponent, P(run > t) ~ t^-alpha ...
+    double wander_levy_min_s = 1.0;     //   ... from this shortest run ...
+    double wander_levy_max_s = 60.0;    //   ... truncated at this longest
+    double wander_reorient_max_s = 1.25; // Persistent, Levy: the turn in place at turn_power lasts U[0, this] (30: up to about 180 degrees)
     bool exit_turn_random = false; // leaving home: turn right, toward the area (false), or to a random side (true)
     ExitMode exit_home = ExitMode::BackoffTurn; // the paper's final strategy
     double exit_follow_s = 8.0;   // ExitMode::EdgeFollow: follow the line away from home this long (about 1.2 m)

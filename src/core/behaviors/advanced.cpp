@@ -83,6 +83,7 @@ Behaviors Behaviors::seeded(std::uint64_t seed) {
     b.search.wandering.rng = Rng::seeded(seed, 1);
     b.search.avoid_edges.rng = Rng::seeded(seed, 2);
     b.search.avoid_obstacle.rng = Rng::seeded(seed, 3);
+    b.search.avoid_edges.bounces = b.search.avoid_obstacle.bounces = true; // WanderMode::Ballistic's bounce
     b.collect.avoid_obstacle.rng = Rng::seeded(seed, 4);
     b.return_to_hive.avoid_obstacle.rng = Rng::seeded(seed, 5);
     b.battery_low.way_home.avoid_obstacle.rng = Rng::seeded(seed, 6);

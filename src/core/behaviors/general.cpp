@@ -6,8 +6,40 @@
 #include "core/behaviors/basic.hpp"
 
 namespace forager::general {
+namespace {
+// One run's duration: exponential with the mean (Persistent), or a power law
+// P(T > t) = (t / min)^-alpha truncated to [min, max] (Levy), both by inversion.
+double run_duration_s(Rng& rng, const Params& p) {
+    const double u = rng.unit();
+    if (p.wander == WanderMode::Persistent) return -p.wander_run_mean_s * std::log1p(-u);
+    const double a = p.wander_levy_alpha;
+    const double kept = 1.0 - std::pow(p.wander_levy_min_s / p.wander_levy_max_s, a); // P(T <= max) untruncated
+    return p.wander_levy_min_s * std::pow(1.0 - u * kept, -1.0 / a);
+}
+} // namespace
+
+MotorCommand Wandering::run_and_turn(double now_s, const Params& p) {
+    if (drawn && now_s < next_draw_s) return basic::forward(left, right);
+    if (drawn && !turning) {
+        // The run is over: turn in place for U[0, wander_reorient_max_s] to a random side.
+        const double turn_s = rng.unit() * p.wander_reorient_max_s;
+        left = rng.coin() ? -p.turn_power : p.turn_power;
+        right = -left;
+        next_draw_s = now_s + turn_s;
+        turning = true;
+    } else {
+        // The first call or the turn is over: the next run, straight ahead.
+        left = right = p.wander_run_power;
+        next_draw_s = now_s + run_duration_s(rng, p);
+        turning = false;
+    }
+    drawn = true;
+    return basic::forward(left, right);
+}
 
 MotorCommand Wandering::act(double now_s, const Params& p) {
+    if (p.wander == WanderMode::Ballistic) return basic::forward(p.wander_run_power);
+    if (p.wander == WanderMode::Persistent || p.wander == WanderMode::Levy) return run_and_turn(now_s, p);
     if (!drawn || now_s >= next_draw_s) {
         if (p.wander == WanderMode::RandomMoves) {
             // The paper's first strategy: forward, left or right, drawn at random.
@@ -38,9 +70,22 @@ MotorCommand edge_following_line_left(double floor_light, const Params& p) {
 
 MotorCommand rest() { return {0, 0, 0}; }
 
+void Avoid::begin_turn() {
+    // One draw per turn, as the paper's coin was: its top bit is the side and
+    // the next 52 bits the bounce, so the paper's modes draw exactly as before.
+    const std::uint64_t x = rng.next();
+    turn_left = (x >> 63) != 0;
+    bounce = static_cast<double>((x >> 11) & ((std::uint64_t{1} << 52) - 1)) / 4503599627370496.0;
+}
+
 MotorCommand Avoid::act(Phase phase, const Params& p) const {
     if (phase == Phase::Backoff) return basic::backoff(p.backoff_power);
-    return turn_left ? basic::turn_left(p.turn_power) : basic::turn_right(p.turn_power);
+    int power = p.turn_power;
+    if (bounces && p.wander == WanderMode::Ballistic) {
+        const int span = p.wander_bounce_max_power - p.wander_bounce_min_power + 1;
+        power = p.wander_bounce_min_power + std::min(span - 1, static_cast<int>(bounce * span));
+    }
+    return turn_left ? basic::turn_left(power) : basic::turn_right(power);
 }
 
 MotorCommand scan_for_hive(Phase phase, const Readings& r, const Params& p) {

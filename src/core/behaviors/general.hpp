@@ -9,14 +9,19 @@
 namespace forager::general {
 
 // Random left and right motor power (the paper's final wandering strategy),
-// drawn again every wander_period_s.
+// drawn again every wander_period_s; or forager's search strategies
+// (WanderMode): Ballistic runs straight on, Persistent and Levy alternate runs
+// of a random duration with timed turns in place to a random heading.
 struct Wandering {
     Rng rng;
-    double next_draw_s = 0.0;
-    bool drawn = false;
-    int left = 0;
+    double next_draw_s = 0.0; // when the current draw (powers, run or turn) ends
+    bool drawn = false;       // a first draw was made
+    int left = 0;             // the current draw's wheel powers
     int right = 0;
+    bool turning = false;     // Persistent, Levy: in the reorientation turn (else on a run)
     MotorCommand act(double now_s, const Params& p);
+    // Persistent, Levy: the run, or the turn after it, drawn as each ends.
+    MotorCommand run_and_turn(double now_s, const Params& p);
 };
 
 // Proportional line following on the floor light: speed 30, gain 0.7. The
@@ -28,12 +33,16 @@ MotorCommand edge_following_line_left(double floor_light, const Params& p);
 MotorCommand rest();
 
 // Avoid Edges and Avoid Obstacle share the paper's mechanism: back off for
-// backoff_s, then turn left or right (drawn at random) for turn_s.
+// backoff_s, then turn left or right (drawn at random) for turn_s. Search's
+// two, under WanderMode::Ballistic, turn at a drawn power: a random bounce
+// angle in the same turn_s, so the chart's timing is unchanged.
 struct Avoid {
     const char* name = "Avoid";
     Rng rng;
     bool turn_left = true;
-    void begin_turn() { turn_left = rng.coin(); }
+    bool bounces = false; // Search's avoids: the bounce applies under WanderMode::Ballistic
+    double bounce = 0.0;  // this turn's bounce draw in [0, 1), picks the power in wander_bounce_*_power
+    void begin_turn();
     MotorCommand act(Phase phase, const Params& p) const;
 };
 
