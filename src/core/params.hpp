@@ -51,13 +51,13 @@ struct Params {
     int wander_max_power = 50;    //   [min, max] ...
     double wander_period_s = 1.0; //   ... and draws again after this long
     WanderMode wander = WanderMode::MotorPower; // the paper's final strategy
-    int wander_run_power = 30;          // Ballistic, Persistent, Levy: both wheels on a run (straight_power's speed)
+    int wander_run_power = 40;          // Ballistic, Persistent, Levy: both wheels on a run (dev seeds: 40 over 30 and 50)
     int wander_bounce_min_power = 10;   // Ballistic: Search's avoid turns turn_s at a power drawn from [min, ...
     int wander_bounce_max_power = 40;   //   ... max] (about 45-190 degrees in the simulator), the random bounce
-    double wander_run_mean_s = 4.0;     // Persistent: mean of the exponential run durations
+    double wander_run_mean_s = 4.0;     // Persistent: mean of the exponential run durations (dev seeds: 4 over 2, 8, 16)
     double wander_levy_alpha = 1.5;     // Levy: tail exponent, P(run > t) ~ t^-alpha ...
     double wander_levy_min_s = 1.0;     //   ... from this shortest run ...
-    double wander_levy_max_s = 60.0;    //   ... truncated at this longest
+    double wander_levy_max_s = 60.0;    //   ... truncated at this longest (dev seeds: 60 over 30, 120)
     double wander_reorient_max_s = 1.25; // Persistent, Levy: the turn in place at turn_power lasts U[0, this] (30: up to about 180 degrees)
     bool exit_turn_random = false; // leaving home: turn right, toward the area (false), or to a random side (true)
     ExitMode exit_home = ExitMode::BackoffTurn; // the paper's final strategy
