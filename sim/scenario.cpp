@@ -198,6 +198,9 @@ void read_controller(TableReader& r, Params& p) {
     r.number("grip_s", p.grip_s, 0, kBig);
     r.integer("gripper_power", p.gripper_power, 0, 100);
     r.integer("straight_power", p.straight_power, -100, 100);
+    r.number("straight_max_s", p.straight_max_s, 0, kBig);
+    r.number("reverse_s", p.reverse_s, 0, kBig);
+    r.integer("reverse_power", p.reverse_power, 0, 100);
     r.integer("backoff_power", p.backoff_power, 0, 100);
     r.integer("turn_power", p.turn_power, 0, 100);
     r.integer("wander_min_power", p.wander_min_power, -100, 100);
@@ -247,6 +250,9 @@ void read_robot(TableReader& r, RobotSpec& s, Arena& a) {
     r.number("max_traction_n", s.max_traction_n, 0.01, 1000);
     r.number("floor_sensor_cm", s.floor_sensor_x, -50, 50, kCm);
     r.number("floor_sensor_left_cm", s.floor_sensor_y, -50, 50, kCm);
+    r.number("jaws_depth_cm", s.jaws_depth, 0.1, 50, kCm);
+    r.number("jaws_width_cm", s.jaws_half_width, 0.1, 50, kCm / 2);
+    r.number("bumper_depth_cm", s.bumper_depth, 0.1, 20, kCm);
     r.number("us_half_angle_deg", s.us_half_angle_deg, 0, 90);
     r.number("touch_force_n", s.touch_force_n, 0, 100);
     r.integer("us_rays", s.us_rays, 1, 64);

@@ -75,6 +75,9 @@ void write_robot(std::ostringstream& o, const Arena& a, const RobotSpec& s) {
     put(o, "max_traction_n", s.max_traction_n);
     put_cm(o, "floor_sensor_cm", s.floor_sensor_x);
     put_cm(o, "floor_sensor_left_cm", s.floor_sensor_y);
+    put_cm(o, "jaws_depth_cm", s.jaws_depth);
+    put_cm_halved(o, "jaws_width_cm", s.jaws_half_width);
+    put_cm(o, "bumper_depth_cm", s.bumper_depth);
     put(o, "us_half_angle_deg", s.us_half_angle_deg);
     put(o, "touch_force_n", s.touch_force_n);
     put_int(o, "us_rays", s.us_rays);
@@ -102,6 +105,9 @@ void write_controller(std::ostringstream& o, const Params& p) {
     put(o, "grip_s", p.grip_s);
     put_int(o, "gripper_power", p.gripper_power);
     put_int(o, "straight_power", p.straight_power);
+    put(o, "straight_max_s", p.straight_max_s);
+    put(o, "reverse_s", p.reverse_s);
+    put_int(o, "reverse_power", p.reverse_power);
     put_int(o, "backoff_power", p.backoff_power);
     put_int(o, "turn_power", p.turn_power);
     put_int(o, "wander_min_power", p.wander_min_power);

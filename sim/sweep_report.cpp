@@ -191,6 +191,36 @@ std::string format_row_coverage(const SweepGroup& g) {
     return o.str();
 }
 
+namespace {
+// "12.3% (10.1-14.8)": k of n with Wilson's 95% interval.
+std::string rate(long k, long n) {
+    const auto [lo, hi] = wilson95(static_cast<int>(k), static_cast<int>(n));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f%% (%.1f-%.1f)", 100.0 * static_cast<double>(k) / static_cast<double>(std::max(1L, n)),
+                  100 * lo, 100 * hi);
+    return buf;
+}
+} // namespace
+
+std::string format_goal_table(const std::vector<SweepGroup>& groups) {
+    std::ostringstream o;
+    o << "| chart / scenario | missions | objects home | all home | per object | escaped | stuck | objects over the line | "
+         "re-collections / mission |\n";
+    o << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& g : groups) {
+        const Stats s = stats_of(g.collection_s);
+        const auto missions_with = [&g](const char* k) { return g.missions_with.count(k) ? g.missions_with.at(k) : 0; };
+        const auto count = [&g](const char* k) { return g.failures_of.count(k) ? g.failures_of.at(k) : 0L; };
+        char time[64], recol[32];
+        std::snprintf(time, sizeof time, "%.0f s (+-%.0f)", s.mean, s.ci95);
+        std::snprintf(recol, sizeof recol, "%.2f", static_cast<double>(count("re-collected")) / std::max(1, g.missions));
+        o << "| " << name_of(g) << " | " << g.missions << " | " << rate(g.delivered, g.objects) << " | "
+          << rate(g.complete, g.missions) << " | " << time << " | " << rate(missions_with("escaped"), g.missions) << " | "
+          << rate(missions_with("stuck"), g.missions) << " | " << rate(count("lost"), g.objects) << " | " << recol << " |\n";
+    }
+    return o.str();
+}
+
 std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups) {
     std::ostringstream o;
     char buf[320];

@@ -37,6 +37,11 @@ std::string format_sweeps(const std::vector<SweepGroup>& groups);
 // rows no mission fired ("every row fired" when none).
 std::string format_row_coverage(const SweepGroup& g);
 std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups);
+// Issue 15's goal table, one Markdown row per group: objects home, all home,
+// time per object, escaped, stuck, objects over the line, re-collections,
+// every rate with Wilson's 95% interval (objects of one mission are not
+// independent: their interval is narrower than it should be).
+std::string format_goal_table(const std::vector<SweepGroup>& groups);
 // Per group: a box plot of per-object times (whiskers at p10/p90) beside the
 // paper's nine, and bars of the share of missions with each failure.
 std::string format_sweeps_svg(const std::vector<SweepGroup>& groups);

@@ -11,6 +11,7 @@ using namespace forager::expr;
 
 struct Wander : Leaf<Phase::Wander> { static constexpr const char* name = "Wander"; };
 struct Backoff : Leaf<Phase::Backoff> { static constexpr const char* name = "Backoff"; };
+struct Reverse : Leaf<Phase::Reverse> { static constexpr const char* name = "Reverse"; }; // fixed's short backoff
 struct Turn : Leaf<Phase::Turn> { static constexpr const char* name = "Turn"; };
 struct Straight : Leaf<Phase::Straight> { static constexpr const char* name = "Straight"; };
 struct EdgeFollow : Leaf<Phase::EdgeFollow> { static constexpr const char* name = "EdgeFollow"; };

@@ -20,41 +20,46 @@ struct TurnOnLine : Leaf<Phase::Turn> { static constexpr const char* name = "Tur
 // Avoid Edges and Avoid Obstacle are two submachines (the paper names two
 // behaviors): backing away from the line, the line itself must not end the
 // backoff; backing away from an obstacle, a line behind the robot must.
+// `Back`, `Backed`: the backing leaf and its timer (Backoff and backoff_done,
+// or while searching Reverse and reverse_done, change 22).
 // `Extra...`: conjuncts added while searching (battery low leaves at once).
-template <class... Extra>
-struct AvoidEdges_ : Machine<AvoidEdges_<Extra...>> {
+template <class Back, class Backed, class... Extra>
+struct AvoidEdges_ : Machine<AvoidEdges_<Back, Backed, Extra...>> {
     static constexpr const char* name = "AvoidEdges";
-    using initial_state = Backoff;
+    using initial_state = Back;
     struct transition_table : boost::mpl::vector<
         //  source      target      guard
-        Go< Backoff,    Turn,       all<backoff_done, no<edge>, Extra...> >,
-        Go< Backoff,    TurnOnLine, all<backoff_done, edge, Extra...> >,
+        Go< Back,       Turn,       all<Backed, no<edge>, Extra...> >,
+        Go< Back,       TurnOnLine, all<Backed, edge, Extra...> >,
         // a turn that brings the line under the (front) sensor backs off from it
         // again instead of turning the sensor out past the line
-        Go< Turn,       Backoff,    all<any<edge, obstacle>, Extra...> >,
-        Go< TurnOnLine, Backoff,    all<obstacle, no<edge>, Extra...> >
+        Go< Turn,       Back,       all<any<edge, obstacle>, Extra...> >,
+        Go< TurnOnLine, Back,       all<obstacle, no<edge>, Extra...> >
     > {};
 };
 
-template <class... Extra>
-struct AvoidObstacle_ : Machine<AvoidObstacle_<Extra...>> {
+template <class Back, class Backed, class... Extra>
+struct AvoidObstacle_ : Machine<AvoidObstacle_<Back, Backed, Extra...>> {
     static constexpr const char* name = "AvoidObstacle";
-    using initial_state = Backoff;
+    using initial_state = Back;
     struct transition_table : boost::mpl::vector<
         //  source    target   guard
         // an edge behind the robot ends the backoff instead of restarting it
-        Go< Backoff,  Turn,    all<any<backoff_done, edge>, Extra...> >,
+        Go< Back,     Turn,    all<any<Backed, edge>, Extra...> >,
         // ... and an obstacle met while turning on the edge does not send it back
         // over the line: the turn goes on (without this the two rows ping-pong)
-        Go< Turn,     Backoff, all<obstacle, no<edge>, Extra...> >
+        Go< Turn,     Back,    all<obstacle, no<edge>, Extra...> >
     > {};
 };
-using AvoidEdges = Sub<AvoidEdges_<no<batt_low>>>;       // while searching
-using AvoidObstacle = Sub<AvoidObstacle_<no<batt_low>>>; // while searching
-using ReturnAvoid = Sub<AvoidObstacle_<>>;               // on the way home
+// While searching, a short backoff (change 22): half of a search went into 3 s
+// backoffs, and a short one rarely reaches the line behind the robot.
+using AvoidEdges = Sub<AvoidEdges_<Reverse, reverse_done, no<batt_low>>>;       // while searching
+using AvoidObstacle = Sub<AvoidObstacle_<Reverse, reverse_done, no<batt_low>>>; // while searching
+using ReturnAvoid = Sub<AvoidObstacle_<Backoff, backoff_done>>;                 // on the way home
 using ExitByBackoff = Sub<ExitByBackoff_<no<batt_low>>>; // fixed's default exit (ExitMode::BackoffTurn)
 
-struct Search_ : Machine<Search_> {
+template <class AvoidEdges, class AvoidObstacle>
+struct Search_ : Machine<Search_<AvoidEdges, AvoidObstacle>> {
     static constexpr const char* name = "Search";
     static constexpr AdvancedBehavior advanced = AdvancedBehavior::Search;
     using initial_state = Wander;
@@ -68,15 +73,16 @@ struct Search_ : Machine<Search_> {
         Go< AvoidObstacle,  Wander,        all<turn_done, no<batt_low>> >
     > {};
 };
-using Search = Sub<Search_>;
+using Search = Sub<Search_<AvoidEdges, AvoidObstacle>>;
 
 // Scan for Hive, with the line met at any angle: the straight run ends facing
 // the line, and a left turn in place (Align, turn_s) puts the line on the
 // robot's right, the side edge following keeps it on. Straight into edge
 // following, a steep approach crosses the 2 cm line, or meets it from the
 // wrong side, and follows it from outside the area (docs/fixed-chart.md).
-template <class Avoid, class LineSeen, class Bumped>
-struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
+// `StraightBlocked`: what turns the straight run back (fixed-v1: a press, as `Bumped`).
+template <class Avoid, class LineSeen, class Bumped, class StraightBlocked = Bumped>
+struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped, StraightBlocked>> {
     static constexpr const char* name = "Return";
     static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject; // when carrying
     static constexpr bool heads_home = true;
@@ -84,7 +90,7 @@ struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
     struct transition_table : boost::mpl::vector<
         //  source      target      guard
         Go< Straight,   Align,      LineSeen >,
-        Go< Straight,   Avoid,      Bumped >,
+        Go< Straight,   Avoid,      StraightBlocked >,
         Go< Align,      EdgeFollow, turn_done >,
         Go< EdgeFollow, Avoid,      Bumped >,
         Go< Avoid,      Straight,   turn_done >
@@ -95,7 +101,12 @@ struct AlignedReturn_ : Machine<AlignedReturn_<Avoid, LineSeen, Bumped>> {
 // just before it reads 50 cm. Push on to the hive; turned back, a return can
 // meet the pile again and again (docs/fixed-chart.md change 18).
 using in_the_way = all<touch, no<near_hive>>;
-using Return = Sub<AlignedReturn_<ReturnAvoid, all<edge, no<in_the_way>>, all<in_the_way, R<N::N7>>>>;
+using line_seen = all<edge, no<in_the_way>>;
+using bumped = all<in_the_way, R<N::N7>>;
+// A straight run that outlasts the area is blocked: the held object pushed
+// into the obstacle, where the bumpers beside the jaws never touch it (change 21).
+using blocked = any<bumped, all<run_over, no<edge>>>;
+using Return = Sub<AlignedReturn_<ReturnAvoid, line_seen, bumped, blocked>>;
 
 // The gripper opened away from the hive (closed on nothing, or the object was
 // lost on the way home): search on from where it stands. The backoff and turn
@@ -105,7 +116,17 @@ struct Reopen : Leaf<Phase::Release> {
     static constexpr AdvancedBehavior advanced = AdvancedBehavior::CollectObject;
 };
 
-using Night = Sub<Night_<Return, all<R<N::fixed::N8>, no<batt_low>>>>;
+template <class Way> using NightOf = Sub<Night_<Way, all<R<N::fixed::N8>, no<batt_low>>>>;
+using Night = NightOf<Return>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
+
+// fixed-v1 (the chart before changes 21-22, kept for comparison): searching, it
+// backs off backoff_s; only a press turns the straight run home back.
+namespace v1 {
+using Search = Sub<Search_<Sub<AvoidEdges_<Backoff, backoff_done, no<batt_low>>>, Sub<AvoidObstacle_<Backoff, backoff_done, no<batt_low>>>>>;
+using Return = Sub<AlignedReturn_<ReturnAvoid, line_seen, bumped>>;
+using Night = NightOf<Return>;
+using BatteryLow = Sub<BatteryLow_<Return>>;
+} // namespace v1
 
 } // namespace forager::fixed_parts

@@ -12,7 +12,7 @@
 using namespace forager;
 
 class EachChart : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Charts, EachChart, ::testing::Values("paper", "fixed"));
+INSTANTIATE_TEST_SUITE_P(Charts, EachChart, ::testing::Values("paper", "fixed", "fixed-v1"));
 
 TEST_P(EachChart, GraphIsATreeWithUniquePaths) {
     const auto chart = make_chart(GetParam());
@@ -28,14 +28,15 @@ TEST_P(EachChart, GraphIsATreeWithUniquePaths) {
         }
     }
     const std::string edge_avoid = GetParam() == "paper" ? "Search/Avoid" : "Search/AvoidEdges";
-    for (const std::string& p : {std::string("Search/Wander"), edge_avoid + "/Backoff", edge_avoid + "/Turn",
+    const std::string back = GetParam() == "fixed" ? "/Reverse" : "/Backoff"; // change 22
+    for (const std::string& p : {std::string("Search/Wander"), edge_avoid + back, edge_avoid + "/Turn",
                                  std::string("Grasp"), std::string("Return/Straight"), std::string("Return/EdgeFollow"),
                                  std::string("Release"), std::string("ExitHome/Backoff"), std::string("ExitHome/Turn"),
                                  std::string("Night/Rest"), std::string("Night/Return/EdgeFollow"),
                                  std::string("BatteryLow/Stopped")})
         EXPECT_GE(g.find_state(p), 0) << p;
-    if (GetParam() == "fixed") {
-        EXPECT_GE(g.find_state("Search/AvoidObstacle/Backoff"), 0);
+    if (GetParam() != "paper") {
+        EXPECT_GE(g.find_state("Search/AvoidObstacle" + back), 0);
     }
 }
 
@@ -186,7 +187,8 @@ TEST_P(EachChart, StepReportsTheRowThatFired) {
     ASSERT_GE(row, 0);
     const auto& r = chart->graph().rows[static_cast<std::size_t>(row)];
     EXPECT_EQ(chart->graph().states[static_cast<std::size_t>(r.source)].path, "Search/Wander");
-    EXPECT_EQ(chart->active_path(), (GetParam() == "paper" ? "Search/Avoid" : "Search/AvoidEdges") + std::string("/Backoff"));
+    const char* back = GetParam() == "fixed" ? "/Reverse" : "/Backoff"; // change 22
+    EXPECT_EQ(chart->active_path(), (GetParam() == "paper" ? "Search/Avoid" : "Search/AvoidEdges") + std::string(back));
     EXPECT_EQ(chart->active().depth, 3);
 }
 
@@ -205,6 +207,6 @@ TEST(Charts, UnknownNameIsRefusedWithTheKnownOnes) {
         make_chart("nope");
         FAIL();
     } catch (const std::invalid_argument& e) {
-        EXPECT_STREQ(e.what(), "unknown chart 'nope' (known: paper, fixed)");
+        EXPECT_STREQ(e.what(), "unknown chart 'nope' (known: paper, fixed, fixed-v1)");
     }
 }

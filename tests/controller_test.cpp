@@ -59,7 +59,7 @@ void collect_one(Drive& d) {
 } // namespace
 
 class BothCharts : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Charts, BothCharts, ::testing::Values("paper", "fixed"));
+INSTANTIATE_TEST_SUITE_P(Charts, BothCharts, ::testing::Values("paper", "fixed", "fixed-v1"));
 
 TEST_P(BothCharts, CollectsAnObjectWhenHomeIsClear) {
     Drive d(GetParam());
@@ -96,10 +96,11 @@ TEST_P(BothCharts, EdgeWhileWanderingAvoidsThenWanders) {
     d.run(1.0, field());
     d.tick(field().line());
     const std::string avoid = forager::testing::edge_avoid(GetParam());
-    EXPECT_EQ(d.c.state_path(), avoid + "/Backoff");
+    const std::string back = forager::testing::search_backoff(GetParam());
+    EXPECT_EQ(d.c.state_path(), avoid + back);
     EXPECT_STREQ(d.c.behavior(), "Avoid Edges");
     EXPECT_EQ(d.c.last_negotiator(), "N2");
-    EXPECT_NEAR(d.time_in(avoid + "/Backoff", field()), 3.0, 0.05);
+    EXPECT_NEAR(d.time_in(avoid + back, field()), forager::testing::search_backoff_s(GetParam()), 0.05);
     EXPECT_NEAR(d.time_in(avoid + "/Turn", field()), 1.0, 0.05);
     EXPECT_EQ(d.c.state_path(), "Search/Wander");
 }
@@ -108,11 +109,12 @@ TEST_P(BothCharts, TouchWhileWanderingAvoidsTheObstacle) {
     Drive d(GetParam());
     d.run(1.0, field());
     d.tick(field().touch());
-    EXPECT_EQ(d.c.state_path(), forager::testing::obstacle_avoid(GetParam()) + "/Backoff");
+    EXPECT_EQ(d.c.state_path(), forager::testing::obstacle_avoid(GetParam()) + forager::testing::search_backoff(GetParam()));
     EXPECT_STREQ(d.c.behavior(), "Avoid Obstacle");
     d.run(0.1, field());
-    EXPECT_EQ(d.last, (MotorCommand{-Params{}.backoff_power, -Params{}.backoff_power, 0}));
-    ASSERT_TRUE(d.until("Search/Wander", field(), 4.1));
+    const int power = forager::testing::search_backoff_power(GetParam());
+    EXPECT_EQ(d.last, (MotorCommand{-power, -power, 0}));
+    ASSERT_TRUE(d.until("Search/Wander", field(), forager::testing::search_backoff_s(GetParam()) + 1.1));
 }
 
 TEST_P(BothCharts, BatteryLowReturnsAndStopsAtHome) {
@@ -242,10 +244,10 @@ TEST(PaperChart, ATouchNearTheHiveOnTheWayHomeTurnsItBack) {
 TEST(FixedChart, ATurnThatMeetsTheLineBacksOffAgain) {
     Drive d("fixed");
     d.run(1.0, field());
-    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
-    ASSERT_TRUE(d.until("Search/AvoidEdges/Turn", field(), 3.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Reverse", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Turn", field(), 1.1));
     d.tick(field().line());
-    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "the sensor is not turned out past the line";
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Reverse") << "the sensor is not turned out past the line";
 }
 
 namespace {
@@ -253,8 +255,8 @@ namespace {
 // along it): the backoff ends on the line, in TurnOnLine.
 void back_off_along_the_line(Drive& d) {
     d.run(1.0, field());
-    ASSERT_TRUE(d.until("Search/AvoidEdges/Backoff", field().line(), 0.1));
-    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 3.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/Reverse", field().line(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidEdges/TurnOnLine", field().line(), 1.1));
 }
 } // namespace
 
@@ -266,9 +268,9 @@ TEST(FixedChart, ABackoffThatEndsOnTheLineTurnsAwayFromItWithoutBackingOffAgain)
     EXPECT_NEAR(d.time_in("Search/AvoidEdges/TurnOnLine", field().line()), 1.0, 0.05) << "the whole turn, on the line";
     EXPECT_EQ(d.c.state_path(), "Search/Wander");
     d.tick(field().line());
-    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "the line still under the sensor: away from it again";
-    EXPECT_TRUE(contains_in_order(d.visited, {"Search/AvoidEdges/Backoff", "Search/AvoidEdges/TurnOnLine",
-                                              "Search/Wander", "Search/AvoidEdges/Backoff"}))
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Reverse") << "the line still under the sensor: away from it again";
+    EXPECT_TRUE(contains_in_order(d.visited, {"Search/AvoidEdges/Reverse", "Search/AvoidEdges/TurnOnLine",
+                                              "Search/Wander", "Search/AvoidEdges/Reverse"}))
         << joined(d.visited);
 }
 
@@ -280,7 +282,7 @@ TEST(FixedChart, TurningOnTheLineAnObstacleBacksOffOnlyOnceTheSensorIsOffTheLine
     d.run(0.2, field().line().touch());
     EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/TurnOnLine") << "a touch on the line: the turn goes on";
     d.tick(field().touch());
-    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff") << "off the line, the obstacle is backed away from";
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Reverse") << "off the line, the obstacle is backed away from";
 }
 
 TEST(FixedChart, AGripperClosedOnNothingOpensAndSearchesOnWhereItIs) {
@@ -310,8 +312,8 @@ TEST(FixedChart, ATouchAtHomeWhileWanderingBacksOffOnce) {
     // Pressing the hive itself must not pin the robot against it.
     Drive d("fixed");
     d.run(1.0, field());
-    ASSERT_TRUE(d.until("Search/AvoidObstacle/Backoff", field().hive().touch(), 0.1));
-    ASSERT_TRUE(d.until("Search/AvoidObstacle/Turn", field().hive().touch(), 3.1));
+    ASSERT_TRUE(d.until("Search/AvoidObstacle/Reverse", field().hive().touch(), 0.1));
+    ASSERT_TRUE(d.until("Search/AvoidObstacle/Turn", field().hive().touch(), 1.1));
     ASSERT_TRUE(d.until("Search/Wander", field().hive().touch(), 1.1)) << "no restart at home: " << d.c.state_path();
 }
 
@@ -325,14 +327,14 @@ TEST(FixedChart, EdgeDuringAnObstacleBackoffEndsTheBackoff) {
 }
 
 TEST(FixedChart, TheLineItselfDoesNotCutShortTheBackoffFromIt) {
-    // Still on the line for the first half second of backing away from it.
+    // Still on the line for the first half second of backing away from it (change 22: a 1 s reverse).
     Drive d("fixed");
     d.run(1.0, field());
     d.tick(field().line());
-    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff");
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Reverse");
     d.run(0.5, field().line());
-    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Backoff");
-    EXPECT_NEAR(d.time_in("Search/AvoidEdges/Backoff", field()), 2.5, 0.05);
+    EXPECT_EQ(d.c.state_path(), "Search/AvoidEdges/Reverse");
+    EXPECT_NEAR(d.time_in("Search/AvoidEdges/Reverse", field()), Params{}.reverse_s - 0.5, 0.05);
 }
 
 // --- paper: what the literal reading does ---

@@ -29,6 +29,14 @@ inline std::string edge_avoid(const std::string& chart) { return chart == "paper
 inline std::string obstacle_avoid(const std::string& chart) {
     return chart == "paper" ? "Search/Avoid" : "Search/AvoidObstacle";
 }
+// How a search backs off, by chart: `fixed` reverses reverse_s at reverse_power
+// (change 22), `paper` and `fixed-v1` back off backoff_s at backoff_power.
+inline bool reverses(const std::string& chart) { return chart == "fixed"; }
+inline std::string search_backoff(const std::string& chart) { return reverses(chart) ? "/Reverse" : "/Backoff"; }
+inline double search_backoff_s(const std::string& chart) { return reverses(chart) ? Params{}.reverse_s : Params{}.backoff_s; }
+inline int search_backoff_power(const std::string& chart) {
+    return reverses(chart) ? Params{}.reverse_power : Params{}.backoff_power;
+}
 
 struct Drive {
     explicit Drive(const std::string& chart, Params p = {}) : c(make_chart(chart, p.exit_home), p) {}

@@ -152,21 +152,24 @@ using NightRestsAway = TopWith<Night, Sub<Night_<Return, all<R<N::paper::N8>, no
 // --- (mutation_search.cpp) ---
 
 // Search with its AvoidEdges and AvoidObstacle submachines replaced.
+using SearchFront = Search_<AvoidEdges, AvoidObstacle>;
+using EdgesFront = AvoidEdges_<Reverse, reverse_done, no<batt_low>>;
+using ObstacleFront = AvoidObstacle_<Reverse, reverse_done, no<batt_low>>;
 template <class Edges, class Obstacle>
 using SearchWith = TopWith<Search,
-    Edited<Search_, SwapState<SwapState<Search_::transition_table, AvoidEdges, Edges>, AvoidObstacle, Obstacle>>>;
+    Edited<SearchFront, SwapState<SwapState<SearchFront::transition_table, AvoidEdges, Edges>, AvoidObstacle, Obstacle>>>;
 template <class Old, class New>
-using EditedAvoidEdges = Edited<AvoidEdges_<no<batt_low>>, Replace<AvoidEdges_<no<batt_low>>::transition_table, Old, New>>;
+using EditedAvoidEdges = Edited<EdgesFront, Replace<EdgesFront::transition_table, Old, New>>;
 template <class Old, class New>
-using EditedAvoidObstacle = Edited<AvoidObstacle_<no<batt_low>>, Replace<AvoidObstacle_<no<batt_low>>::transition_table, Old, New>>;
+using EditedAvoidObstacle = Edited<ObstacleFront, Replace<ObstacleFront::transition_table, Old, New>>;
 
 // A target swapped in AvoidEdges: a backoff that ends on the line backs off
 // again instead of turning (TurnOnLine): an edge restarts the backoff, and
 // TurnOnLine is never entered (unreachable).
 using LineRestartsBackoff = SearchWith<
     EditedAvoidEdges<
-        Go< Backoff,    TurnOnLine, all<backoff_done, edge, no<batt_low>> >,
-        Go< Backoff,    Backoff,    all<backoff_done, edge, no<batt_low>> >>,
+        Go< Reverse,    TurnOnLine, all<reverse_done, edge, no<batt_low>> >,
+        Go< Reverse,    Reverse,    all<reverse_done, edge, no<batt_low>> >>,
     AvoidObstacle>;
 // A guard term dropped in AvoidObstacle: Turn -> Backoff loses !edge, so with
 // an edge and a touch held the two rows ping-pong (livelock), as the comment
@@ -174,13 +177,13 @@ using LineRestartsBackoff = SearchWith<
 using AvoidPingPong = SearchWith<
     AvoidEdges,
     EditedAvoidObstacle<
-        Go< Turn,       Backoff,    all<obstacle, no<edge>, no<batt_low>> >,
-        Go< Turn,       Backoff,    all<obstacle, no<batt_low>> >>>;
+        Go< Turn,       Reverse,    all<obstacle, no<edge>, no<batt_low>> >,
+        Go< Turn,       Reverse,    all<obstacle, no<batt_low>> >>>;
 // A guard term dropped in Search: Wander -> AvoidEdges loses !batt_low, so on
 // an edge with the battery low the robot backs off from the edge first instead
 // of heading home (one step late: the next tick goes home).
 using EdgeBeforeBattery = TopWith<Search,
-    Edited<Search_, Replace<Search_::transition_table,
+    Edited<SearchFront, Replace<SearchFront::transition_table,
         Go< Wander,     AvoidEdges, all<R<N::N2>, edge, no<batt_low>> >,
         Go< Wander,     AvoidEdges, all<R<N::N2>, edge> >>>>;
 

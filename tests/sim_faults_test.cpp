@@ -39,7 +39,7 @@ double turned(const Frame& from, const Frame& to) {
 TEST(SimFaults, TouchStuckKeepsTheRobotBackingOffUntilItIsReleased) {
     Faults stuck;
     stuck.touch_stuck_from_s = 10;
-    stuck.touch_stuck_to_s = 20;
+    stuck.touch_stuck_to_s = 15; // 5 s: reversing at 15 cm/s (change 22), the robot meets no line behind it
     const MissionResult with = mission(stuck, 30), without = mission(Faults{}, 30);
     ASSERT_EQ(with.recording.frames.size(), without.recording.frames.size());
     // Ticks that break what the fault means, by kind; every count must stay 0.
@@ -53,14 +53,14 @@ TEST(SimFaults, TouchStuckKeepsTheRobotBackingOffUntilItIsReleased) {
         const std::string& s = state_of(with, f);
         if (f.t < 10) { // nothing changes before the fault
             changed_before += s != state_of(without, g) || f.x != g.x;
-        } else if (f.t <= 20) {
+        } else if (f.t <= 15) {
             not_pressed += !f.touch;
             pressed_without += g.touch;
             avoiding_without += starts_with(state_of(without, g), "Search/AvoidObstacle");
             if (f.t > 10.05) { // from the tick after the press to the end of the fault
                 ++window_ticks;
                 not_avoiding += !starts_with(s, "Search/AvoidObstacle/");
-                if (s == "Search/AvoidObstacle/Backoff") {
+                if (s == "Search/AvoidObstacle/Reverse") { // fixed backs off in Reverse (change 22)
                     ++backoff_ticks;
                     not_backing += !(f.left < 0 && f.right < 0);
                     backoffs += before != s;
@@ -76,8 +76,8 @@ TEST(SimFaults, TouchStuckKeepsTheRobotBackingOffUntilItIsReleased) {
     EXPECT_EQ(pressed_without, 0) << "without the fault the bumper is pressed anyway: pick another window";
     EXPECT_EQ(avoiding_without, 0) << "without the fault the robot avoids an obstacle anyway: pick another window";
     EXPECT_EQ(not_avoiding, 0) << "ticks of the fault outside Search/AvoidObstacle";
-    EXPECT_EQ(not_backing, 0) << "Backoff ticks not driving both wheels backwards";
-    // Backoff (3 s), Turn, and at once Backoff again while the bumper reads pressed.
+    EXPECT_EQ(not_backing, 0) << "Reverse ticks not driving both wheels backwards";
+    // Reverse (1 s), Turn, and at once Reverse again while the bumper reads pressed.
     EXPECT_GE(backoffs, 3);
     EXPECT_GE(backoff_ticks, window_ticks * 9 / 10);
     EXPECT_TRUE(wanders_after) << "the robot never wandered again after the touch sensor was released";

@@ -87,7 +87,20 @@ TEST(Scenario, DefaultTomlIsTheBuiltInMission) {
     EXPECT_DOUBLE_EQ(file.arena.robot_heading, built.arena.robot_heading);
     EXPECT_DOUBLE_EQ(file.params.backoff_s, built.params.backoff_s);
     EXPECT_EQ(file.params.backoff_power, built.params.backoff_power);
+    // The robot docs/ev3.md describes (ev3.build_description compares the two).
+    EXPECT_DOUBLE_EQ(file.robot.length, built.robot.length);
+    EXPECT_DOUBLE_EQ(file.robot.width, built.robot.width);
+    EXPECT_DOUBLE_EQ(file.robot.wheel_radius, built.robot.wheel_radius);
+    EXPECT_DOUBLE_EQ(file.robot.track, built.robot.track);
     EXPECT_DOUBLE_EQ(file.robot.floor_sensor_x, built.robot.floor_sensor_x);
+    EXPECT_DOUBLE_EQ(file.robot.floor_sensor_y, built.robot.floor_sensor_y);
+    EXPECT_DOUBLE_EQ(file.robot.jaws_depth, built.robot.jaws_depth);
+    EXPECT_DOUBLE_EQ(file.robot.jaws_half_width, built.robot.jaws_half_width);
+    EXPECT_DOUBLE_EQ(file.robot.bumper_depth, built.robot.bumper_depth);
+    EXPECT_DOUBLE_EQ(file.robot.us_beam_height, built.robot.us_beam_height);
+    EXPECT_DOUBLE_EQ(file.params.reverse_s, built.params.reverse_s);
+    EXPECT_EQ(file.params.reverse_power, built.params.reverse_power);
+    EXPECT_DOUBLE_EQ(file.params.straight_max_s, built.params.straight_max_s);
     EXPECT_DOUBLE_EQ(file.duration_s, 1200);
 }
 

@@ -26,7 +26,8 @@ bool rests_away(const ChartFacts& f, const Graph& g, const Edge& e) {
 
 // The row that fired would not have fired without the edge.
 bool backoff_restarted_by_edge(const ChartFacts& f, const Graph& g, const Edge& e) {
-    if (e.row < 0 || phase_at(f, g, e.from) != Phase::Backoff || phase_at(f, g, e.to) != Phase::Backoff) return false;
+    const auto backing = [](Phase p) { return p == Phase::Backoff || p == Phase::Reverse; };
+    if (e.row < 0 || !backing(phase_at(f, g, e.from)) || !backing(phase_at(f, g, e.to))) return false;
     const auto& row = f.g.rows[static_cast<std::size_t>(e.row)];
     Predicates without = e.v;
     without.set(Pred::edge, false);
@@ -49,7 +50,8 @@ const std::vector<Invariant>& invariants() {
         {"inv.no-backoff-restart-by-edge", "a backoff is never restarted by an edge while already backing off",
          "backs off again because of an edge, mid-backoff", backoff_restarted_by_edge,
          // FIRED_WITHOUT_EDGE: the row's guard with edge forced false
-         "fired >= 0 && IS_BACKOFF(before) && IS_BACKOFF(leaf) && edge && !FIRED_WITHOUT_EDGE"},
+         "fired >= 0 && (IS_BACKOFF(before) || IS_REVERSE(before)) && (IS_BACKOFF(leaf) || IS_REVERSE(leaf)) && edge && "
+         "!FIRED_WITHOUT_EDGE"},
     };
     return list;
 }

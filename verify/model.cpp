@@ -45,8 +45,8 @@ const std::vector<Assumption>& assumptions() {
                             "recovers as soon as the motors stop"},
         {"work-until-rest", "once work_over holds it holds until a rest ends, and it is false on the tick after -- "
                             "the work clock only restarts when a rest ends and 300 s cannot pass in one tick"},
-        {"timers-own-phase", "backoff_done, turn_done, grip_done, rest_over, follow_done hold only while their phase "
-                             "runs (Backoff, Turn/Align, Grasp/Release, Rest, FollowOut) -- the controller computes them "
+        {"timers-own-phase", "backoff_done, turn_done, grip_done, rest_over, follow_done, run_over, reverse_done hold only "
+                             "while their phase runs (Backoff, Turn/Align, Grasp/Release, Rest, FollowOut, Straight, Reverse) -- the controller computes them "
                              "from the leaf's own timer"},
         {"timers-start-false", "a timer is false on the tick its leaf is (re-)entered -- the timer restarts on "
                                "every transition and 20 ms is far below 1 s"},

@@ -96,17 +96,19 @@ Run add_report(CLI::App& app) {
     auto* cmd = app.add_subcommand("report", "summarise sweep results per chart and scenario, beside Table 2");
     struct Opts {
         std::vector<std::string> files;
-        std::string md, svg;
+        std::string md, svg, goal;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("files", o->files, "JSON-lines files written by forager sweep")->required()->check(CLI::ExistingFile);
     cmd->add_option("--md", o->md, "also write the comparison as a Markdown table to FILE");
     cmd->add_option("--svg", o->svg, "also draw time distributions and failure rates to FILE");
+    cmd->add_option("--goal", o->goal, "also write issue 15's goal table (every rate with its Wilson interval) as Markdown to FILE");
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
         const auto groups = sim::read_sweeps(o->files);
         if (!o->md.empty()) write_file_atomic(o->md, sim::format_sweeps_markdown(groups));
         if (!o->svg.empty()) write_file_atomic(o->svg, sim::format_sweeps_svg(groups));
+        if (!o->goal.empty()) write_file_atomic(o->goal, sim::format_goal_table(groups));
         std::cout << sim::format_sweeps(groups);
         return 0;
     };

@@ -45,6 +45,11 @@ struct Params {
     double grip_s = 1.0;          // time for the gripper to close or open
     int gripper_power = 50;       // medium motor power while closing/opening
     int straight_power = 30;      // straight run to the line (same speed as edge following)
+    double straight_max_s = 20.0; // fixed: a straight run home this long is blocked (the largest family arena's diagonal at speed 30 takes 19 s)
+    // fixed (change 22): while searching, back off this long at this power (15 cm) instead of backoff_s:
+    // half a search was spent in 3 s backoffs, and a short one rarely reaches a line behind the robot.
+    double reverse_s = 1.0;
+    int reverse_power = 30;
     int backoff_power = 15;       // reverse power while backing off: 3 s is then 23 cm (at 30, 45 cm: too far for a 1.2 m area)
     int turn_power = 30;          // wheel power while turning in place
     int wander_min_power = 20;    // wandering draws each wheel's power from

@@ -14,6 +14,7 @@ const char* phase_name(Phase p) {
     case Phase::FollowOut: return "FollowOut";
     case Phase::Release: return "Release";
     case Phase::Rest: return "Rest";
+    case Phase::Reverse: return "Reverse";
     case Phase::Stopped: return "Stopped";
     }
     return "?";
@@ -27,7 +28,8 @@ bool wheels_turn(Phase p) {
     case Phase::Straight:
     case Phase::EdgeFollow:
     case Phase::Align:
-    case Phase::FollowOut: return true;
+    case Phase::FollowOut:
+    case Phase::Reverse: return true;
     case Phase::Grasp:
     case Phase::Release:
     case Phase::Rest:

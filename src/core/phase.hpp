@@ -16,13 +16,14 @@ enum class Phase : std::uint8_t {
     FollowOut,  // leaving home along the line, line on the left, for exit_follow_s (the paper's first exit)
     Release,    // open the gripper for grip_s
     Rest,       // motors off for rest_s
+    Reverse,    // reverse for reverse_s: fixed's short backoff while searching (change 22)
     Stopped,    // motors off for good (battery low, at home); keep it last (kAllPhases)
 };
 
 // Every phase, in enum order: for tables that list them all.
 inline constexpr Phase kAllPhases[] = {Phase::Wander,   Phase::Backoff,    Phase::Turn,  Phase::Grasp,
                                        Phase::Straight, Phase::EdgeFollow, Phase::Align, Phase::FollowOut,
-                                       Phase::Release,  Phase::Rest,       Phase::Stopped};
+                                       Phase::Release,  Phase::Rest,       Phase::Reverse, Phase::Stopped};
 constexpr bool lists_every_phase_in_order() {
     int i = 0;
     for (const Phase p : kAllPhases)

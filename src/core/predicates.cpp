@@ -16,6 +16,8 @@ const char* pred_name(Pred p) {
     case Pred::turn_done: return "turn_done";
     case Pred::grip_done: return "grip_done";
     case Pred::follow_done: return "follow_done";
+    case Pred::run_over: return "run_over";
+    case Pred::reverse_done: return "reverse_done";
     }
     return "?";
 }
@@ -29,6 +31,8 @@ std::optional<Pred> timer_of(Phase p) {
     case Phase::Release: return Pred::grip_done;
     case Phase::Rest: return Pred::rest_over;
     case Phase::FollowOut: return Pred::follow_done;
+    case Phase::Straight: return Pred::run_over;
+    case Phase::Reverse: return Pred::reverse_done;
     default: return std::nullopt;
     }
 }
@@ -41,6 +45,8 @@ double timer_length(Pred t, const Params& p) {
     case Pred::grip_done: return p.grip_s;
     case Pred::rest_over: return p.rest_s;
     case Pred::follow_done: return p.exit_follow_s;
+    case Pred::run_over: return p.straight_max_s;
+    case Pred::reverse_done: return p.reverse_s;
     default: return 0; // not a timer
     }
 }

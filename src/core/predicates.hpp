@@ -26,14 +26,17 @@ enum class Pred : std::uint8_t {
     turn_done,    // turning, and 1 s elapsed
     grip_done,    // grasping or releasing, and the gripper time elapsed
     follow_done,  // leaving home along the line, and exit_follow_s elapsed
+    run_over,     // on the straight run home, and straight_max_s elapsed (fixed: blocked)
+    reverse_done, // reversing (fixed's short backoff), and reverse_s elapsed
 };
-inline constexpr int kPredCount = 12;
+inline constexpr int kPredCount = 14;
 
 constexpr std::uint16_t bit(Pred p) { return static_cast<std::uint16_t>(1u << static_cast<unsigned>(p)); }
 const char* pred_name(Pred p);
 inline constexpr std::array<Pred, kPredCount> kAllPreds = {
     Pred::obj,      Pred::edge,      Pred::touch,     Pred::hive,         Pred::near_hive, Pred::batt_low,
-    Pred::work_over, Pred::rest_over, Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::follow_done};
+    Pred::work_over, Pred::rest_over, Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::follow_done,
+    Pred::run_over, Pred::reverse_done};
 
 // A valuation of all predicates, one bit each (plain data: copy, compare, hash).
 struct Predicates {
@@ -55,8 +58,8 @@ std::string to_string(Predicates p);
 // exactly this table.
 std::optional<Pred> timer_of(Phase p);
 // Every phase timer predicate.
-inline constexpr std::array<Pred, 5> kTimers = {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over,
-                                                 Pred::follow_done};
+inline constexpr std::array<Pred, 7> kTimers = {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over,
+                                                 Pred::follow_done, Pred::run_over, Pred::reverse_done};
 
 // The controller's clocks as the predicates need them.
 struct Clocks {

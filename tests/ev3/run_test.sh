@@ -65,7 +65,7 @@ head -n 1 "$trace" | grep -qx 't,x,y,heading,floor_light,gripper_light,ultrasoni
 awk -F, 'NR > 1 && ($2 != "" || $3 != "" || $4 != "") { exit 1 }' "$trace" || fail "trace has a pose"
 awk -F, 'NR > 1 && $11 == "Search/Wander" && !($12 > 0 && $13 > 0) { exit 1 }' "$trace" ||
   fail "a wandering tick does not drive both wheels forward"
-awk -F, 'NR > 1 && $8 == 1 && $11 ~ /AvoidEdges\/Backoff|AvoidObstacle\/Backoff/ && $12 < 0 && $13 < 0 { f = 1 } END { exit !f }' "$trace" ||
+awk -F, 'NR > 1 && $8 == 1 && $11 ~ /AvoidEdges\/(Backoff|Reverse)|AvoidObstacle\/(Backoff|Reverse)/ && $12 < 0 && $13 < 0 { f = 1 } END { exit !f }' "$trace" ||
   fail "no backing-off tick with the touch pressed"
 # From the first low reading on: no more searching, the way home in order.
 order=$(awk -F, 'NR > 1 && $9 < 7000 { print $11 }' "$trace" | uniq | tr '\n' ' ')

@@ -80,6 +80,7 @@ void Avoid::begin_turn() {
 
 MotorCommand Avoid::act(Phase phase, const Params& p) const {
     if (phase == Phase::Backoff) return basic::backoff(p.backoff_power);
+    if (phase == Phase::Reverse) return basic::backoff(p.reverse_power);
     int power = p.turn_power;
     if (bounces && p.wander == WanderMode::Ballistic) {
         const int span = p.wander_bounce_max_power - p.wander_bounce_min_power + 1;
