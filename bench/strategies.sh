@@ -2,11 +2,11 @@
 # The search strategies compared (docs/strategies.md): `forager sweep` for each
 # --wander strategy and chart on held-out seeds of the default arena and of the
 # paper family, then one Markdown table of `forager report`'s figures on stdout.
-#   bench/strategies.sh FORAGER OUTDIR [--jobs N] [--arena-seeds A-B] [--space-seeds A-B] [--duration S]
+#   bench/strategies.sh FORAGER OUTDIR [--jobs N] [--arena-seeds A-B] [--space-seeds A-B] [--duration S] [--charts "fixed paper"]
 # The sweeps resume: run it again and only the missing seeds run.
 set -euo pipefail
 usage() {
-  echo "usage: $0 FORAGER OUTDIR [--jobs N] [--arena-seeds A-B] [--space-seeds A-B] [--duration S]" >&2
+  echo "usage: $0 FORAGER OUTDIR [--jobs N] [--arena-seeds A-B] [--space-seeds A-B] [--duration S] [--charts \"fixed paper\"]" >&2
   exit 2
 }
 [ $# -ge 2 ] || usage
@@ -14,7 +14,7 @@ forager=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
 shift 2
-jobs=1 arena_seeds=100001-100300 space_seeds=200001-200300 duration=1560
+jobs=1 arena_seeds=100001-100300 space_seeds=200001-200300 duration=1560 charts="fixed paper"
 while [ $# -gt 0 ]; do
   [ $# -ge 2 ] || usage
   case $1 in
@@ -22,6 +22,7 @@ while [ $# -gt 0 ]; do
     --arena-seeds) arena_seeds=$2 ;;
     --space-seeds) space_seeds=$2 ;;
     --duration) duration=$2 ;;
+    --charts) charts=$2 ;;
     *) usage ;;
   esac
   shift 2
@@ -30,7 +31,6 @@ done
 # From the checkout's root, so the space is named spaces/paper-family.toml in every line.
 cd "$(dirname "$0")/.."
 strategies="motor-power random ballistic persistent levy"
-charts="fixed paper"
 
 # Phase 1: the sweeps, one file per arena set, chart and strategy.
 for where in arena space; do

@@ -2,12 +2,9 @@
 // `paper`; every difference is listed with its reason in docs/fixed-chart.md.
 #include "statecharts/charts.hpp"
 #include "statecharts/fixed_table.hpp"
-#include "statecharts/msm_reflect.hpp"
 
 namespace forager {
 namespace {
-using namespace forager::fixed_parts;
-
 // Changes 21-22: the search backs off a short way, and a straight run home that
 // outlasts the area is blocked.
 struct WayHome {
@@ -17,12 +14,8 @@ struct WayHome {
     using Night = fixed_parts::Night;
     using BatteryLow = fixed_parts::BatteryLow;
 };
-
 } // namespace
 
-std::unique_ptr<Chart> make_fixed_chart(ExitMode exit) {
-    if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>, WayHome>>("fixed");
-    return msm_reflect::make_instance<Fixed<ExitByBackoff, WayHome>>("fixed");
-}
+std::unique_ptr<Chart> make_fixed_chart(ExitMode exit) { return fixed_parts::make_fixed_with<WayHome>(exit); }
 
 } // namespace forager

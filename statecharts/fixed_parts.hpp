@@ -127,6 +127,14 @@ using Search = Sub<Search_<Sub<AvoidEdges_<Backoff, backoff_done, no<batt_low>>>
 using Return = Sub<AlignedReturn_<ReturnAvoid, line_seen, bumped>>;
 using Night = NightOf<Return>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
+// Changes 1-20, as fixed_table.hpp takes them.
+struct Parts {
+    static constexpr const char* name = "fixed-v1";
+    using Search = v1::Search;
+    using Return = v1::Return;
+    using Night = v1::Night;
+    using BatteryLow = v1::BatteryLow;
+};
 } // namespace v1
 
 } // namespace forager::fixed_parts

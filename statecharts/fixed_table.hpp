@@ -2,7 +2,11 @@
 // The top level of the `fixed` chart, shared by `fixed` and `fixed-v1`
 // (fixed_chart.cpp, fixed_v1_chart.cpp): the two differ in their search's
 // backoffs and their way home (docs/fixed-chart.md, changes 21 and 22).
+#include <memory>
+
+#include "core/chart.hpp"
 #include "statecharts/fixed_parts.hpp"
+#include "statecharts/msm_reflect.hpp"
 
 namespace forager::fixed_parts {
 
@@ -47,5 +51,12 @@ struct Fixed_ : Machine<Fixed_<Exit, Way>> {
     > {};
 };
 template <class Exit, class Way> using Fixed = Sub<Fixed_<Exit, Way>>;
+
+// The chart with `Way`'s parts and the exit from home `exit` names.
+template <class Way>
+std::unique_ptr<Chart> make_fixed_with(ExitMode exit) {
+    if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>, Way>>(Way::name);
+    return msm_reflect::make_instance<Fixed<ExitByBackoff, Way>>(Way::name);
+}
 
 } // namespace forager::fixed_parts
