@@ -29,21 +29,23 @@ done
 [ -x "$forager" ] || { echo "$0: no forager at $forager" >&2; exit 2; }
 # From the checkout's root, so the space is named spaces/paper-family.toml in every line.
 cd "$(dirname "$0")/.."
+# The seed range is in each file's name: a folder reused with other seeds never mixes them into one table.
+arena=arena-$arena_seeds space=space-$space_seeds
 for chart in fixed fixed-v1 paper; do
   echo "goal: default arena, $chart" >&2
-  "$forager" sweep --seeds "$arena_seeds" --chart "$chart" --duration 1560 --jobs "$jobs" --out "$out/arena-$chart.jsonl" 2>/dev/null
+  "$forager" sweep --seeds "$arena_seeds" --chart "$chart" --duration 1560 --jobs "$jobs" --out "$out/$arena-$chart.jsonl" 2>/dev/null
   echo "goal: paper family, $chart" >&2
   "$forager" sweep --space spaces/paper-family.toml --seeds "$space_seeds" --chart "$chart" --duration 1560 --jobs "$jobs" \
-    --out "$out/space-$chart.jsonl" 2>/dev/null
+    --out "$out/$space-$chart.jsonl" 2>/dev/null
 done
 echo "Held-out seeds: default arena $arena_seeds, paper family (spaces/paper-family.toml) $space_seeds; --duration 1560."
 echo
 echo "Default arena:"
 echo
-"$forager" report --goal "$out/arena.md" "$out"/arena-*.jsonl >/dev/null
-cat "$out/arena.md"
+"$forager" report --goal "$out/$arena.md" "$out/$arena"-{fixed,fixed-v1,paper}.jsonl >/dev/null
+cat "$out/$arena.md"
 echo
 echo "Paper family:"
 echo
-"$forager" report --goal "$out/space.md" "$out"/space-*.jsonl >/dev/null
-cat "$out/space.md"
+"$forager" report --goal "$out/$space.md" "$out/$space"-{fixed,fixed-v1,paper}.jsonl >/dev/null
+cat "$out/$space.md"

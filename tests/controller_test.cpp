@@ -326,6 +326,26 @@ TEST(FixedChart, EdgeDuringAnObstacleBackoffEndsTheBackoff) {
     EXPECT_EQ(d.c.state_path(), "Search/AvoidObstacle/Turn");
 }
 
+TEST(FixedChart, AStraightRunHomeThatOutlastsTheAreaTurnsBack) {
+    // Change 21: the held object pushed into the obstacle presses no bumper; a
+    // straight run that lasts straight_max_s turns back as from a press. fixed-v1
+    // (before the change) pushes on.
+    for (const std::string chart : {"fixed", "fixed-v1"}) {
+        Drive d(chart);
+        d.run(1.0, field());
+        ASSERT_TRUE(d.until("Return/Straight", field().object(), 2.0)) << chart;
+        const double straight = d.time_in("Return/Straight", field().object(), Params{}.straight_max_s + 1.0);
+        if (chart == "fixed") {
+            EXPECT_NEAR(straight, Params{}.straight_max_s, 0.05);
+            EXPECT_EQ(d.c.state_path(), "Return/AvoidObstacle/Backoff");
+            ASSERT_TRUE(d.until("Return/Straight", field().object(), Params{}.backoff_s + Params{}.turn_s + 0.2))
+                << "backed off and turned, the run starts again";
+        } else {
+            EXPECT_EQ(d.c.state_path(), "Return/Straight") << chart << " pushes on";
+        }
+    }
+}
+
 TEST(FixedChart, TheLineItselfDoesNotCutShortTheBackoffFromIt) {
     // Still on the line for the first half second of backing away from it (change 22: a 1 s reverse).
     Drive d("fixed");

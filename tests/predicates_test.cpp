@@ -72,6 +72,27 @@ TEST(Predicates, TimersHoldOnlyInTheirOwnPhase) {
     EXPECT_FALSE(at(r, c)[Pred::turn_done]) << "following out is not turning";
 }
 
+TEST(Predicates, FixedsTimersRunOnlyInStraightAndReverse) {
+    // Changes 21-22 of docs/fixed-chart.md: run_over in Straight, reverse_done in Reverse.
+    Readings r;
+    Clocks c;
+    c.phase = Phase::Straight;
+    c.phase_s = Params{}.straight_max_s - 0.01;
+    EXPECT_FALSE(at(r, c)[Pred::run_over]);
+    c.phase_s = Params{}.straight_max_s;
+    EXPECT_TRUE(at(r, c)[Pred::run_over]);
+    EXPECT_FALSE(at(r, c)[Pred::reverse_done] || at(r, c)[Pred::backoff_done]);
+    c.phase = Phase::Reverse;
+    c.phase_s = Params{}.reverse_s - 0.01;
+    EXPECT_FALSE(at(r, c)[Pred::reverse_done]);
+    c.phase_s = Params{}.reverse_s;
+    EXPECT_TRUE(at(r, c)[Pred::reverse_done]);
+    EXPECT_FALSE(at(r, c)[Pred::backoff_done]) << "a reverse is not the paper's backoff";
+    c.phase = Phase::EdgeFollow;
+    c.phase_s = 500;
+    EXPECT_FALSE(at(r, c)[Pred::run_over] || at(r, c)[Pred::reverse_done]) << "following the line home is not the straight run";
+}
+
 TEST(Predicates, WorkOverAfterFiveMinutes) {
     Readings r;
     Clocks c;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -158,6 +159,31 @@ std::string counts(std::size_t rows, const std::vector<std::pair<std::size_t, in
     return s + "]";
 }
 } // namespace
+
+TEST(SweepReport, TheGoalTableGivesEveryRateWithItsWilsonInterval) {
+    const std::string out = temp_path("goal.jsonl");
+    // Two missions of 9 objects: one brings all home, the other 6 and escapes, with one object lost and two re-collections.
+    {
+        std::ofstream(out) << "{\"chart\":\"fixed\",\"seed\":1,\"delivered\":9,\"objects\":9,\"collection_s\":[100],\"failures\":[]}\n"
+                           << "{\"chart\":\"fixed\",\"seed\":2,\"delivered\":6,\"objects\":9,\"collection_s\":[100],\"failures\":["
+                              "{\"kind\":\"escaped\",\"t\":1,\"why\":\"\",\"x_dm\":0,\"y_dm\":0},"
+                              "{\"kind\":\"lost\",\"t\":1,\"why\":\"\",\"x_dm\":0,\"y_dm\":0},"
+                              "{\"kind\":\"re-collected\",\"t\":1,\"why\":\"\",\"x_dm\":0,\"y_dm\":0},"
+                              "{\"kind\":\"re-collected\",\"t\":2,\"why\":\"\",\"x_dm\":0,\"y_dm\":0}]}\n";
+    }
+    const std::string table = format_goal_table(read_sweeps({out}));
+    const auto ci = [](int k, int n) {
+        const auto [lo, hi] = wilson95(k, n);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.1f%% (%.1f-%.1f)", 100.0 * k / n, 100 * lo, 100 * hi);
+        return std::string(buf);
+    };
+    const std::string row = "| fixed | 2 | " + ci(15, 18) + " | " + ci(1, 2) + " | 100 s (+-0) | " + ci(1, 2) + " | " + ci(0, 2) +
+                            " | " + ci(1, 18) + " | 1.00 |\n";
+    EXPECT_NE(table.find(row), std::string::npos) << table << "wanted: " << row;
+    EXPECT_EQ(table.rfind("| chart / scenario | missions | objects home | all home |", 0), 0u) << table;
+    std::remove(out.c_str());
+}
 
 TEST(SweepReport, RowCoverageCountsMissionsPerRowAndNamesTheRows) {
     const auto chart = forager::make_chart("fixed");

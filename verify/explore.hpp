@@ -36,7 +36,7 @@ struct Graph {
 
 Graph explore(const Chart& initial, const ChartFacts& facts);
 
-// Every valuation (all 2^12: twelve predicates), for the checks that look beyond admissible ones.
+// Every valuation (all 2^kPredCount), for the checks that look beyond admissible ones.
 inline constexpr unsigned kValuations = 1u << kPredCount;
 
 } // namespace forager::verify
