@@ -118,6 +118,15 @@ std::string name_of(const SweepGroup& g) {
     return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.strategy.empty() ? "" : " {" + g.strategy + "}") +
            (g.faults.empty() ? "" : " [" + g.faults + "]");
 }
+// Missions that had a failure of `kind`, and how many failures of it there were (0 when none).
+int missions_with(const SweepGroup& g, const char* kind) {
+    const auto it = g.missions_with.find(kind);
+    return it == g.missions_with.end() ? 0 : it->second;
+}
+long failures_of(const SweepGroup& g, const char* kind) {
+    const auto it = g.failures_of.find(kind);
+    return it == g.failures_of.end() ? 0 : it->second;
+}
 } // namespace
 
 std::string format_sweeps(const std::vector<SweepGroup>& groups) {
@@ -137,7 +146,7 @@ std::string format_sweeps(const std::vector<SweepGroup>& groups) {
                       "  per-object time: mean %.0f s +- %.0f (95%% CI), median %.0f s, p90 %.0f s, n = %zu   (paper, Table 2: mean %.0f s, n = 9)\n",
                       s.mean, s.ci95, s.median, s.p90, s.n, kPaperAverage);
         o << buf;
-        const auto count = [&g](const char* kind) { return g.failures_of.count(kind) ? g.failures_of.at(kind) : 0L; };
+        const auto count = [&g](const char* kind) { return failures_of(g, kind); };
         std::snprintf(buf, sizeof buf, "  objects that ended over the line: %ld of %ld (%.1f%%); re-collections: %.2f per mission\n",
                       count("lost"), g.objects, 100.0 * static_cast<double>(count("lost")) / static_cast<double>(std::max(1L, g.objects)),
                       static_cast<double>(count("re-collected")) / std::max(1, g.missions));
@@ -209,14 +218,13 @@ std::string format_goal_table(const std::vector<SweepGroup>& groups) {
     o << "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& g : groups) {
         const Stats s = stats_of(g.collection_s);
-        const auto missions_with = [&g](const char* k) { return g.missions_with.count(k) ? g.missions_with.at(k) : 0; };
-        const auto count = [&g](const char* k) { return g.failures_of.count(k) ? g.failures_of.at(k) : 0L; };
+        const auto count = [&g](const char* k) { return failures_of(g, k); };
         char time[64], recol[32];
         std::snprintf(time, sizeof time, "%.0f s (+-%.0f)", s.mean, s.ci95);
         std::snprintf(recol, sizeof recol, "%.2f", static_cast<double>(count("re-collected")) / std::max(1, g.missions));
         o << "| " << name_of(g) << " | " << g.missions << " | " << rate(g.delivered, g.objects) << " | "
-          << rate(g.complete, g.missions) << " | " << time << " | " << rate(missions_with("escaped"), g.missions) << " | "
-          << rate(missions_with("stuck"), g.missions) << " | " << rate(count("lost"), g.objects) << " | " << recol << " |\n";
+          << rate(g.complete, g.missions) << " | " << time << " | " << rate(missions_with(g, "escaped"), g.missions) << " | "
+          << rate(missions_with(g, "stuck"), g.missions) << " | " << rate(count("lost"), g.objects) << " | " << recol << " |\n";
     }
     return o.str();
 }
@@ -229,10 +237,7 @@ std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups) {
     for (const auto& g : groups) {
         const auto [lo, hi] = wilson95(g.complete, g.missions);
         const Stats s = stats_of(g.collection_s);
-        const auto pct = [&](const char* k) {
-            const auto it = g.missions_with.find(k);
-            return 100.0 * (it == g.missions_with.end() ? 0 : it->second) / std::max(1, g.missions);
-        };
+        const auto pct = [&g](const char* k) { return 100.0 * missions_with(g, k) / std::max(1, g.missions); };
         std::snprintf(buf, sizeof buf, "| %s | %d | %.0f%% (%.0f-%.0f%%) | %.0f%% | %.0f s (+-%.0f) | %.0f s | %.0f s | %.0f%% | %.0f%% | %.0f%% |\n",
                       name_of(g).c_str(), g.missions, 100.0 * g.complete / std::max(1, g.missions), 100 * lo, 100 * hi,
                       100.0 * static_cast<double>(g.delivered) / static_cast<double>(std::max(1L, g.objects)), s.mean, s.ci95,
@@ -319,8 +324,7 @@ void svg_time_box(std::ostringstream& o, const SweepLayout& l, const TimeBox& bo
 void svg_failure_bars(std::ostringstream& o, const SweepLayout& l, const SweepGroup& g, double y) {
     char b[512];
     for (int k = 0; k < 4; ++k) {
-        const auto it = g.missions_with.find(kKinds[k]);
-        const double share = it == g.missions_with.end() ? 0 : static_cast<double>(it->second) / std::max(1, g.missions);
+        const double share = static_cast<double>(missions_with(g, kKinds[k])) / std::max(1, g.missions);
         std::snprintf(b, sizeof b,
                       "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"9\" fill=\"%s\"><title>%s %.0f%%</title></rect>\n",
                       l.bars_x, y + static_cast<double>(k) * 10 - 2, l.bars_w * share, kKindColours[k], kKinds[k], 100 * share);
