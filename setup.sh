@@ -16,7 +16,12 @@ packages=(
   crossbuild-essential-armel qemu-user
   clang libclang-rt-14-dev
   chromium
+  qt6-scxml-dev
+  slurm-wlm munge
 )
+# Node.js runs the browser tests (tests/browser); Debian's npm brings it where
+# the machine has none of its own.
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -61,6 +66,17 @@ case "${1:-}" in
     echo "mission: trace $out/sim-fixed.csv, report $out/sim-fixed.json"
     ;;
   test)
+    # The browser tests' npm packages (tests/browser/package-lock.json), in the
+    # build folder; installed again only when the lock file changes.
+    node_dir=build/node
+    # The stamp is the lock a finished install came from.
+    if ! cmp -s tests/browser/package-lock.json "$node_dir/installed.lock"; then
+      mkdir -p "$node_dir"
+      cp tests/browser/package.json tests/browser/package-lock.json "$node_dir/"
+      echo "setup: installing the browser tests' npm packages into $node_dir"
+      (cd "$node_dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+      cp tests/browser/package-lock.json "$node_dir/installed.lock"
+    fi
     ctest --preset release
     ;;
   "") ;;
