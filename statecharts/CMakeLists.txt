@@ -4,6 +4,8 @@ add_library(forager_charts STATIC
   paper_chart.cpp
   fixed_chart.cpp
   fixed_v1_chart.cpp
-  dot.cpp)
+  dot.cpp
+  scxml.cpp
+  mermaid.cpp)
 target_include_directories(forager_charts PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_charts PUBLIC forager_core Boost::headers PRIVATE forager_warnings)

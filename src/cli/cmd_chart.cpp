@@ -1,4 +1,4 @@
-// forager dot / forager summary: the chart as a drawing or as text.
+// forager dot / export / summary: the chart as a drawing, in other tools' formats, or as text.
 #include <fstream>
 #include <algorithm>
 #include <iostream>
@@ -10,6 +10,8 @@
 #include "options/strategy.hpp"
 #include "statecharts/charts.hpp"
 #include "statecharts/dot.hpp"
+#include "statecharts/mermaid.hpp"
+#include "statecharts/scxml.hpp"
 #include "verify/trace.hpp"
 
 namespace forager::cli {
@@ -81,6 +83,30 @@ Run add_summary(CLI::App& app) {
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
         std::cout << summary(make_chart(o->chart, o->exit.value_or(ExitMode::BackoffTurn))->graph());
+        return 0;
+    };
+}
+
+} // namespace forager::cli
+
+namespace forager::cli {
+
+Run add_export(CLI::App& app) {
+    auto* cmd = app.add_subcommand("export", "write the chart as SCXML (Qt SCXML runs it) or a Mermaid state diagram (docs/export.md)");
+    struct Opts { std::string chart = "fixed"; std::string format; std::string out; std::optional<ExitMode> exit; };
+    auto o = std::make_shared<Opts>();
+    add_chart_option(*cmd, o->chart);
+    options::add_exit_home_option(*cmd, o->exit);
+    cmd->add_option("--format", o->format, "scxml (W3C, ECMAScript data model, Boost.MSM's priority) or mermaid (stateDiagram-v2)")
+        ->required()
+        ->check(CLI::IsMember({"scxml", "mermaid"}));
+    cmd->add_option("-o,--output", o->out, "write to FILE instead of standard output");
+    return [cmd, o]() -> int {
+        if (!cmd->parsed()) return -1;
+        const ExitMode exit = o->exit.value_or(ExitMode::BackoffTurn);
+        const auto chart = make_chart(o->chart, exit);
+        const std::string title = o->chart + ", exit home: " + exit_mode_name(exit);
+        emit(o->out, o->format == "scxml" ? to_scxml(chart->graph(), title) : to_mermaid(chart->graph()));
         return 0;
     };
 }

@@ -40,6 +40,7 @@ sim::Faults faults_over_scenario(const CLI::App& app, const sim::Faults& scenari
 
 Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);
+Run add_export(CLI::App& app);
 Run add_check(CLI::App& app);
 Run add_sim(CLI::App& app);
 Run add_sweep(CLI::App& app);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     std::vector<forager::cli::Run> commands = {
         forager::cli::add_dot(app),
         forager::cli::add_summary(app),
+        forager::cli::add_export(app),
         forager::cli::add_check(app),
         forager::cli::add_sim(app),
         forager::cli::add_sweep(app),
