@@ -1,0 +1,29 @@
+# forager export: the SCXML run by a second engine (Qt SCXML) against the
+# compiled Boost.MSM chart, and the Mermaid parsed and rendered by mermaid.
+# Qt's ECMAScript data model is a plugin of Qt6 Scxml that loads QtQml itself
+# (libqscxmlecmascriptdatamodel.so): Core and Scxml are all the program links.
+find_package(Qt6 QUIET COMPONENTS Core Scxml)
+if(Qt6_FOUND)
+  add_executable(forager_scxml_vs_msm scxml_vs_msm.cpp)
+  target_link_libraries(forager_scxml_vs_msm PRIVATE forager_verify forager_charts Qt6::Core Qt6::Scxml forager_warnings)
+  set(scxml_runner $<TARGET_FILE:forager_scxml_vs_msm>)
+else()
+  # Not found: the tests fail, saying what to do, rather than vanish.
+  set(scxml_runner "missing: Qt6 Core and Scxml were not found when cmake ran: run ./setup.sh test")
+endif()
+# Each engine compiles a fresh Qt machine per sequence (about 5 ms): 10,000
+# sequences per chart and exit mode for paper and fixed, 2,000 for fixed-v1.
+foreach(chart paper fixed fixed-v1)
+  set(sequences 10000)
+  if(chart STREQUAL "fixed-v1")
+    set(sequences 2000)
+  endif()
+  foreach(exit backoff-turn edge-follow)
+    add_test(NAME export.scxml_vs_msm.${chart}.${exit}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" ${chart} ${exit} ${sequences})
+    set_tests_properties(export.scxml_vs_msm.${chart}.${exit} PROPERTIES TIMEOUT 900 LABELS qt)
+  endforeach()
+endforeach()
+add_test(NAME export.scxml_vs_msm.table_order_fails
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" paper backoff-turn 500 mutant)
+set_tests_properties(export.scxml_vs_msm.table_order_fails PROPERTIES TIMEOUT 300 LABELS qt)
