@@ -27,3 +27,12 @@ endforeach()
 add_test(NAME export.scxml_vs_msm.table_order_fails
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" paper backoff-turn 500 mutant)
 set_tests_properties(export.scxml_vs_msm.table_order_fails PROPERTIES TIMEOUT 300 LABELS qt)
+
+# The Mermaid export through a real parser: mermaid.render in headless Chromium.
+add_test(NAME export.mermaid_render
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mermaid_render_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}/build/node/node_modules)
+set_tests_properties(export.mermaid_render PROPERTIES LABELS chromium TIMEOUT 600)
+
+# README.md and docs/architecture.md show the charts as Mermaid: the current export, never a stale copy.
+add_test(NAME export.doc_blocks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_blocks_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/architecture.md)

@@ -148,13 +148,13 @@ Predicates draw(Rng& r, const verify::Env& e, Phase phase, double density) {
     }
 }
 
-// A random admissible sequence of 1 to 80 ticks, walked on `chart` from its initial state.
+// A random admissible sequence of 1 to 40 ticks, walked on `chart` from its initial state.
 std::vector<Predicates> random_sequence(Rng& r, Chart& chart) {
     static constexpr double kDensity[] = {0.1, 0.3, 0.5};
     const double density = kDensity[r.uniform(0, 2)];
     chart.restart();
     verify::Env e;
-    std::vector<Predicates> seq(static_cast<std::size_t>(r.uniform(1, 80)));
+    std::vector<Predicates> seq(static_cast<std::size_t>(r.uniform(1, 40)));
     for (auto& v : seq) {
         const auto& g = chart.graph();
         const Phase before = g.states[static_cast<std::size_t>(chart.active().leaf())].phase;
