@@ -24,9 +24,12 @@ foreach(chart paper fixed fixed-v1)
     set_tests_properties(export.scxml_vs_msm.${chart}.${exit} PROPERTIES TIMEOUT 900 LABELS qt)
   endforeach()
 endforeach()
-add_test(NAME export.scxml_vs_msm.table_order_fails
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" paper backoff-turn 500 mutant)
-set_tests_properties(export.scxml_vs_msm.table_order_fails PROPERTIES TIMEOUT 300 LABELS qt)
+# Shown to fail: the export with rows in table order, or with self-loops that stay put.
+foreach(mutant table_order targetless_self_loops)
+  add_test(NAME export.scxml_vs_msm.mutant.${mutant}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" paper backoff-turn 300 ${mutant})
+  set_tests_properties(export.scxml_vs_msm.mutant.${mutant} PROPERTIES TIMEOUT 300 LABELS qt)
+endforeach()
 
 # The Mermaid export through a real parser: mermaid.render in headless Chromium.
 add_test(NAME export.mermaid_render
@@ -36,3 +39,6 @@ set_tests_properties(export.mermaid_render PROPERTIES LABELS chromium TIMEOUT 60
 # README.md and docs/architecture.md show the charts as Mermaid: the current export, never a stale copy.
 add_test(NAME export.doc_blocks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_blocks_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/architecture.md)
+
+# forager export's own command line: formats, bad input, -o against stdout.
+add_test(NAME export.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.sh $<TARGET_FILE:forager>)

@@ -20,7 +20,6 @@
 
 #include "core/rng.hpp"
 #include "statecharts/charts.hpp"
-#include "statecharts/scxml.hpp"
 #include "verify/checks.hpp"
 #include "verify/model.hpp"
 
@@ -85,7 +84,19 @@ struct Tally {
     long sequences = 0, ticks = 0, failed = 0;
     std::set<int> rows;   // rows MSM fired
     std::set<int> leaves; // leaves reached
+    long reentries = 0;   // a composite's self-loop fired away from its initial leaf (MSM re-enters it)
 };
+
+// Row `row` is a composite's self-loop and fired from a leaf other than the one entering it starts in.
+bool reentered(const Chart& c, int row, int leaf_before) {
+    if (row < 0) return false;
+    const auto& g = c.graph();
+    const auto& r = g.rows[static_cast<std::size_t>(row)];
+    if (r.source != r.target || !g.states[static_cast<std::size_t>(r.source)].composite) return false;
+    int entry = r.source;
+    while (g.states[static_cast<std::size_t>(entry)].composite) entry = g.states[static_cast<std::size_t>(entry)].initial_child;
+    return entry != leaf_before;
+}
 
 // Feeds one sequence to both engines; prints it whole at the first sequence
 // that differs.
@@ -97,7 +108,9 @@ bool run(Chart& msm, QtEngine& qt, const std::vector<Predicates>& seq, const std
     bool same = msm_path(msm) == qt.path();
     story << "  init  -  |  " << msm_path(msm) << "  |  " << qt.path() << (same ? "" : "   <-- differs") << "\n";
     for (std::size_t i = 0; i < seq.size() && same; ++i) {
+        const int before = msm.active().leaf();
         const int row = msm.step(seq[i]);
+        t.reentries += reentered(msm, row, before) ? 1 : 0;
         qt.tick(seq[i]);
         if (row >= 0) t.rows.insert(row);
         t.leaves.insert(msm.active().leaf());
@@ -173,6 +186,20 @@ void on_qt_message(QtMsgType type, const QMessageLogContext& /*ctx*/, const QStr
     std::cerr << "Qt: " << msg.toStdString() << "\n";
 }
 
+// One line: what was fed, what MSM covered, what differed.
+void report(const Chart& msm, const std::string& what, const Tally& cex, const Tally& rnd) {
+    std::set<int> rows = cex.rows, leaves = cex.leaves;
+    rows.insert(rnd.rows.begin(), rnd.rows.end());
+    leaves.insert(rnd.leaves.begin(), rnd.leaves.end());
+    const auto& g = msm.graph();
+    const auto n_leaves = std::count_if(g.states.begin(), g.states.end(), [](const StateInfo& s) { return !s.composite; });
+    std::cout << what << ": " << cex.sequences << " counterexamples (" << cex.ticks << " ticks), " << rnd.sequences
+              << " random admissible sequences (" << rnd.ticks << " ticks); MSM fired " << rows.size() << " of "
+              << g.rows.size() << " rows, reached " << leaves.size() << " of " << n_leaves << " leaves, fired "
+              << cex.reentries + rnd.reentries << " composite self-loops from a non-initial leaf; "
+              << cex.failed + rnd.failed << " sequences differ, " << qt_warnings << " Qt warnings\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -183,8 +210,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string name = argv[1], exit_home = argv[2];
-    const ExitMode exit = exit_home == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn;
-    const auto msm = make_chart(name, exit);
+    const auto msm = make_chart(name, exit_home == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn);
     QtEngine qt;
     QFile file(QString::fromLocal8Bit(argv[3]));
     if (!file.open(QIODevice::ReadOnly)) {
@@ -193,20 +219,13 @@ int main(int argc, char** argv) {
     }
     qt.scxml = file.readAll();
     if (!qt.restart()) return 2;
+    // The same sequences on both engines: the checker's, then random ones.
     Tally cex, rnd;
-    auto gen = msm->clone();
     for (const auto& s : counterexamples(*msm)) run(*msm, qt, s.ticks, s.what, cex);
+    auto gen = msm->clone();
     Rng r = Rng::seeded(std::stoull(argv[5]), 16);
     const long n = std::stol(argv[4]);
     for (long i = 0; i < n; ++i) run(*msm, qt, random_sequence(r, *gen), "random sequence " + std::to_string(i + 1), rnd);
-    std::set<int> rows = cex.rows, leaves = cex.leaves;
-    rows.insert(rnd.rows.begin(), rnd.rows.end());
-    leaves.insert(rnd.leaves.begin(), rnd.leaves.end());
-    const auto& g = msm->graph();
-    const auto n_leaves = std::count_if(g.states.begin(), g.states.end(), [](const StateInfo& s) { return !s.composite; });
-    std::cout << name << " (exit home: " << exit_home << "): " << cex.sequences << " counterexamples (" << cex.ticks
-              << " ticks), " << rnd.sequences << " random admissible sequences (" << rnd.ticks << " ticks); MSM fired "
-              << rows.size() << " of " << g.rows.size() << " rows, reached " << leaves.size() << " of " << n_leaves
-              << " leaves; " << cex.failed + rnd.failed << " sequences differ, " << qt_warnings << " Qt warnings\n";
+    report(*msm, name + " (exit home: " + exit_home + ")", cex, rnd);
     return cex.failed + rnd.failed == 0 && qt_warnings == 0 ? 0 : 1;
 }

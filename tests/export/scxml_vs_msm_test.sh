@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Qt SCXML runs `forager export --format scxml` beside the compiled Boost.MSM
 # chart: the same state path after every tick of the checker's counterexamples
-# and of SEQUENCES random admissible sequences (seeded). With MUTANT, the
-# export with each state's transitions put back in table order must differ
-# (it shows the test can fail, and that MSM's priority is what makes paper agree).
+# and of SEQUENCES random admissible sequences (seeded). With MUTANT, the export
+# rewritten by tests/export/MUTANT.awk must differ, which shows the test can
+# fail: table_order (each state's transitions back in table order: MSM's
+# priority is what makes paper agree) or targetless_self_loops (self-loops that
+# leave the state as it is, where MSM re-enters a composite's initial state).
 # Usage: scxml_vs_msm_test.sh FORAGER RUNNER CHART EXIT-HOME SEQUENCES [MUTANT]
 set -uo pipefail
 forager=$1 runner=$2 chart=$3 exit_home=$4 sequences=$5 mutant=${6:-}
@@ -18,11 +20,12 @@ if [ -z "$mutant" ]; then
   echo "scxml vs msm: ok"
   exit 0
 fi
-awk -f "$here/table_order.awk" "$tmp/chart.scxml" >"$tmp/table-order.scxml"
-cmp -s "$tmp/chart.scxml" "$tmp/table-order.scxml" && fail "the mutant is the export"
-"$runner" "$chart" "$exit_home" "$tmp/table-order.scxml" "$sequences" 1 >"$tmp/out" 2>&1
+[ -f "$here/$mutant.awk" ] || fail "no mutant $mutant"
+awk -f "$here/$mutant.awk" "$tmp/chart.scxml" >"$tmp/mutant.scxml" || fail "mutant $mutant"
+cmp -s "$tmp/chart.scxml" "$tmp/mutant.scxml" && fail "the mutant $mutant is the export"
+"$runner" "$chart" "$exit_home" "$tmp/mutant.scxml" "$sequences" 1 >"$tmp/out" 2>&1
 rc=$?
 cat "$tmp/out"
-[ "$rc" -eq 1 ] || fail "rows in table order: the runner exited $rc, not 1 (a mismatch)"
-grep -q "^MISMATCH on " "$tmp/out" || fail "rows in table order: no mismatch printed"
-echo "scxml vs msm, rows in table order: differs, as it must"
+[ "$rc" -eq 1 ] || fail "$mutant: the runner exited $rc, not 1 (a mismatch)"
+grep -q "^MISMATCH on " "$tmp/out" || fail "$mutant: no mismatch printed"
+echo "scxml vs msm, $mutant: differs, as it must"
