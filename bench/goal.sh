@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 15's goal table (docs/sweeps.md): `fixed` beside `fixed-v1` (before
-# changes 21-22) and `paper`, on held-out seeds of the default arena and of the
+# changes 21-23) and `paper`, on held-out seeds of the default arena and of the
 # paper family, 1560 s (the paper's four work cycles); every rate with its
 # Wilson interval, from `forager report --goal`.
 #   bench/goal.sh FORAGER OUTDIR [--jobs N] [--arena-seeds A-B] [--space-seeds A-B]

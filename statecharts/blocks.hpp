@@ -30,16 +30,18 @@ struct Release : Leaf<Phase::Release> {
 };
 
 // Getting out of the home area (the paper's final strategy): back off, then
-// turn. `Extra...` are conjuncts a chart adds to the inner row (fixed: battery
-// low goes home at once, before the submachine's own step).
-template <class... Extra>
-struct ExitByBackoff_ : Machine<ExitByBackoff_<Extra...>> {
+// turn. `Back`, `Backed`: the backing leaf and its timer (the paper: Backoff and
+// backoff_done; fixed: Reverse and reverse_done, change 23). `Extra...` are
+// conjuncts a chart adds to the inner row (fixed: battery low goes home at
+// once, before the submachine's own step).
+template <class Back, class Backed, class... Extra>
+struct ExitByBackoff_ : Machine<ExitByBackoff_<Back, Backed, Extra...>> {
     static constexpr const char* name = "ExitHome";
     static constexpr AdvancedBehavior advanced = AdvancedBehavior::ExitHome;
-    using initial_state = Backoff;
+    using initial_state = Back;
     struct transition_table : boost::mpl::vector<
         //  source    target  guard
-        Go< Backoff,  Turn,   all<backoff_done, Extra...> >
+        Go< Back,     Turn,   all<Backed, Extra...> >
     > {};
 };
 

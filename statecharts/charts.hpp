@@ -18,7 +18,7 @@ std::unique_ptr<Chart> make_chart(std::string_view name, ExitMode exit = ExitMod
 
 std::unique_ptr<Chart> make_paper_chart(ExitMode exit);
 std::unique_ptr<Chart> make_fixed_chart(ExitMode exit);
-// fixed before changes 21-22 (docs/fixed-chart.md), for comparison.
+// fixed before changes 21-23 (docs/fixed-chart.md), for comparison.
 std::unique_ptr<Chart> make_fixed_v1_chart(ExitMode exit);
 
 } // namespace forager

@@ -5,10 +5,11 @@
 
 namespace forager {
 namespace {
-// Changes 21-22: the search backs off a short way, and a straight run home that
-// outlasts the area is blocked.
+// Changes 21-23: the search and the exit from home back off a short way, and a
+// straight run home that outlasts the area is blocked.
 struct WayHome {
     static constexpr const char* name = "fixed";
+    using ExitByBackoff = fixed_parts::ExitByBackoff;
     using Search = fixed_parts::Search;
     using Return = fixed_parts::Return;
     using Night = fixed_parts::Night;

@@ -56,7 +56,9 @@ struct AvoidObstacle_ : Machine<AvoidObstacle_<Back, Backed, Extra...>> {
 using AvoidEdges = Sub<AvoidEdges_<Reverse, reverse_done, no<batt_low>>>;       // while searching
 using AvoidObstacle = Sub<AvoidObstacle_<Reverse, reverse_done, no<batt_low>>>; // while searching
 using ReturnAvoid = Sub<AvoidObstacle_<Backoff, backoff_done>>;                 // on the way home
-using ExitByBackoff = Sub<ExitByBackoff_<no<batt_low>>>; // fixed's default exit (ExitMode::BackoffTurn)
+// Out of home a short backoff too (change 23): released on the line (the hive
+// seen while aligning), a blind 3 s backoff crosses it.
+using ExitByBackoff = Sub<ExitByBackoff_<Reverse, reverse_done, no<batt_low>>>; // fixed's default exit (ExitMode::BackoffTurn)
 
 template <class AvoidEdges, class AvoidObstacle>
 struct Search_ : Machine<Search_<AvoidEdges, AvoidObstacle>> {
@@ -120,16 +122,19 @@ template <class Way> using NightOf = Sub<Night_<Way, all<R<N::fixed::N8>, no<bat
 using Night = NightOf<Return>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
 
-// fixed-v1 (the chart before changes 21-22, kept for comparison): searching, it
-// backs off backoff_s; only a press turns the straight run home back.
+// fixed-v1 (the chart before changes 21-23, kept for comparison): searching and
+// leaving home, it backs off backoff_s; only a press turns the straight run
+// home back.
 namespace v1 {
 using Search = Sub<Search_<Sub<AvoidEdges_<Backoff, backoff_done, no<batt_low>>>, Sub<AvoidObstacle_<Backoff, backoff_done, no<batt_low>>>>>;
 using Return = Sub<AlignedReturn_<ReturnAvoid, line_seen, bumped>>;
 using Night = NightOf<Return>;
 using BatteryLow = Sub<BatteryLow_<Return>>;
 // Changes 1-20, as fixed_table.hpp takes them.
+using ExitByBackoff = Sub<ExitByBackoff_<Backoff, backoff_done, no<batt_low>>>;
 struct Parts {
     static constexpr const char* name = "fixed-v1";
+    using ExitByBackoff = v1::ExitByBackoff;
     using Search = v1::Search;
     using Return = v1::Return;
     using Night = v1::Night;

@@ -1,7 +1,8 @@
 #pragma once
 // The top level of the `fixed` chart, shared by `fixed` and `fixed-v1`
 // (fixed_chart.cpp, fixed_v1_chart.cpp): the two differ in their search's
-// backoffs and their way home (docs/fixed-chart.md, changes 21 and 22).
+// backoffs, their exit from home and their way home (docs/fixed-chart.md,
+// changes 21 to 23).
 #include <memory>
 
 #include "core/chart.hpp"
@@ -13,7 +14,7 @@ namespace forager::fixed_parts {
 // Guards of rows leaving one state are disjoint, and battery low wins everywhere.
 // `Exit`: how the robot leaves home, ExitByBackoff_ or ExitAlongLine_ (blocks.hpp).
 // `Way`: the parts that differ: Search, the way home and what is built from it
-// (Return, Night, BatteryLow), and the chart's `name`.
+// (Return, Night, BatteryLow), the exit by backoff (ExitByBackoff), and the chart's `name`.
 template <class Exit, class Way>
 struct Fixed_ : Machine<Fixed_<Exit, Way>> {
     using ExitHome = Exit;
@@ -56,7 +57,7 @@ template <class Exit, class Way> using Fixed = Sub<Fixed_<Exit, Way>>;
 template <class Way>
 std::unique_ptr<Chart> make_fixed_with(ExitMode exit) {
     if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Fixed<Sub<ExitAlongLine_<no<batt_low>>>, Way>>(Way::name);
-    return msm_reflect::make_instance<Fixed<ExitByBackoff, Way>>(Way::name);
+    return msm_reflect::make_instance<Fixed<typename Way::ExitByBackoff, Way>>(Way::name);
 }
 
 } // namespace forager::fixed_parts

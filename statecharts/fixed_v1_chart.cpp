@@ -1,4 +1,4 @@
-// `fixed-v1`: the `fixed` chart before changes 21-22 (docs/fixed-chart.md), kept
+// `fixed-v1`: the `fixed` chart before changes 21-23 (docs/fixed-chart.md), kept
 // so that sweeps can compare the recommended design with the one it replaced.
 #include "statecharts/charts.hpp"
 #include "statecharts/fixed_table.hpp"

@@ -80,7 +80,7 @@ template <class Exit> using Paper = Sub<Paper_<Exit>>;
 
 std::unique_ptr<Chart> make_paper_chart(ExitMode exit) {
     if (exit == ExitMode::EdgeFollow) return msm_reflect::make_instance<Paper<Sub<ExitAlongLine_<>>>>("paper");
-    return msm_reflect::make_instance<Paper<Sub<ExitByBackoff_<>>>>("paper");
+    return msm_reflect::make_instance<Paper<Sub<ExitByBackoff_<Backoff, backoff_done>>>>("paper");
 }
 
 } // namespace forager

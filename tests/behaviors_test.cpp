@@ -110,6 +110,7 @@ TEST(AdvancedBehaviors, CollectReturnAndBatteryLowComposeGeneralOnes) {
     EXPECT_EQ(b.act(AdvancedBehavior::BatteryLow, Phase::Stopped, r, 0, p), general::rest());
     EXPECT_STREQ(b.behavior(AdvancedBehavior::BatteryLow, Phase::Stopped), "Battery Low");
     EXPECT_EQ(b.act(AdvancedBehavior::ExitHome, Phase::Backoff, r, 0, p), basic::backoff(p.backoff_power));
+    EXPECT_EQ(b.act(AdvancedBehavior::ExitHome, Phase::Reverse, r, 0, p), basic::backoff(p.reverse_power)); // fixed, change 23
 }
 
 TEST(AdvancedBehaviors, WheelsTurnExactlyInTheDrivingPhases) {

@@ -31,7 +31,7 @@ TEST_P(EachChart, GraphIsATreeWithUniquePaths) {
     const std::string back = GetParam() == "fixed" ? "/Reverse" : "/Backoff"; // change 22
     for (const std::string& p : {std::string("Search/Wander"), edge_avoid + back, edge_avoid + "/Turn",
                                  std::string("Grasp"), std::string("Return/Straight"), std::string("Return/EdgeFollow"),
-                                 std::string("Release"), std::string("ExitHome/Backoff"), std::string("ExitHome/Turn"),
+                                 std::string("Release"), "ExitHome" + back, std::string("ExitHome/Turn"),
                                  std::string("Night/Rest"), std::string("Night/Return/EdgeFollow"),
                                  std::string("BatteryLow/Stopped")})
         EXPECT_GE(g.find_state(p), 0) << p;

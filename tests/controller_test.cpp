@@ -46,14 +46,16 @@ void collect_one(Drive& d) {
     ASSERT_TRUE(d.until("Release", field().object().hive(), 0.1));
     d.run(0.1, field().object().hive());
     EXPECT_LT(d.last.gripper, 0) << "Release opens the gripper";
-    ASSERT_TRUE(d.until("ExitHome/Backoff", field().object().hive(), 2.0));
-    const double backoff = d.time_in("ExitHome/Backoff", field().hive());
-    EXPECT_NEAR(backoff, 3.0, 0.05);
+    const std::string chart = d.c.chart().graph().name;
+    const std::string exit_back = "ExitHome" + forager::testing::search_backoff(chart);
+    ASSERT_TRUE(d.until(exit_back, field().object().hive(), 2.0));
+    const double backoff = d.time_in(exit_back, field().hive());
+    EXPECT_NEAR(backoff, forager::testing::search_backoff_s(chart), 0.05);
     const double turn = d.time_in("ExitHome/Turn", field());
     EXPECT_NEAR(turn, 1.0, 0.05);
     EXPECT_EQ(d.c.state_path(), "Search/Wander");
     EXPECT_TRUE(contains_in_order(d.visited, {"Search/Wander", "Grasp", "Return/Straight", "Return/EdgeFollow",
-                                              "Release", "ExitHome/Backoff", "ExitHome/Turn", "Search/Wander"}))
+                                              "Release", exit_back, "ExitHome/Turn", "Search/Wander"}))
         << joined(d.visited);
 }
 } // namespace
@@ -171,12 +173,12 @@ TEST(FixedChart, WorkOverReturnsRestsTwoMinutesThenWandersAgain) {
     EXPECT_EQ(d.c.state_path(), "Night/Return/EdgeFollow") << "no rest away from home";
     ASSERT_TRUE(d.until("Night/Rest", field().hive(), 0.1));
     EXPECT_NEAR(d.time_in("Night/Rest", field().hive()), 120.0, 0.05);
-    EXPECT_EQ(d.c.state_path(), "ExitHome/Backoff");
+    EXPECT_EQ(d.c.state_path(), "ExitHome/Reverse");
     ASSERT_TRUE(d.until("Search/Wander", field(), 4.1));
     // A fresh five minutes of work.
     const double back_at_work = d.t;
     ASSERT_TRUE(d.until("Night/Return/Straight", field(), 301));
-    EXPECT_NEAR(d.t - back_at_work, 300.0 - 4.0, 0.1);
+    EXPECT_NEAR(d.t - back_at_work, 300.0 - (Params{}.reverse_s + Params{}.turn_s), 0.1);
 }
 
 TEST(FixedChart, LeavesACrowdedHomeArea) {

@@ -30,7 +30,8 @@ inline std::string obstacle_avoid(const std::string& chart) {
     return chart == "paper" ? "Search/Avoid" : "Search/AvoidObstacle";
 }
 // How a search backs off, by chart: `fixed` reverses reverse_s at reverse_power
-// (change 22), `paper` and `fixed-v1` back off backoff_s at backoff_power.
+// (change 22, and out of home by backoff and turn: change 23), `paper` and
+// `fixed-v1` back off backoff_s at backoff_power.
 inline bool reverses(const std::string& chart) { return chart == "fixed"; }
 inline std::string search_backoff(const std::string& chart) { return reverses(chart) ? "/Reverse" : "/Backoff"; }
 inline double search_backoff_s(const std::string& chart) { return reverses(chart) ? Params{}.reverse_s : Params{}.backoff_s; }

@@ -15,7 +15,7 @@
 namespace forager::cli {
 
 CLI::Option* add_chart_option(CLI::App& app, std::string& chart) {
-    return app.add_option("--chart", chart, "which chart: paper (the negotiators as written), fixed (forager's design) or fixed-v1 (fixed before changes 21-22)")
+    return app.add_option("--chart", chart, "which chart: paper (the negotiators as written), fixed (forager's design) or fixed-v1 (fixed before changes 21-23)")
         ->check(CLI::IsMember(chart_names()))
         ->capture_default_str();
 }
