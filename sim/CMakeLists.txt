@@ -37,8 +37,24 @@ add_library(forager_sim STATIC
   recording.cpp
   svg.cpp
   replay_html.cpp
+  replay_data.cpp
+  chart_svg.cpp
+  trace_recording.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page_assets.hpp
   sweep_report.cpp)
+# The replay page's script and style, kept as files of their own, embedded as
+# string constants (cmake/embed_text.cmake) whenever they change.
+set(replay_assets ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.js ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.css)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page_assets.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page_assets.hpp
+          "-DNAMES=kReplayPageJs|kReplayPageCss" "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/replay_page.js|${CMAKE_CURRENT_SOURCE_DIR}/replay_page.css"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${replay_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  VERBATIM
+  COMMENT "Embedding the replay page's script and style")
 target_include_directories(forager_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(forager_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 target_link_libraries(forager_sim PUBLIC forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json Threads::Threads PRIVATE forager_warnings)
 

@@ -22,21 +22,26 @@ std::string node_id(const ChartGraph& g, int s) {
     return (g.states[static_cast<std::size_t>(s)].composite ? "init_" : "s") + std::to_string(s);
 }
 
+// An id attribute when the style asks for them (DotStyle::ids), else nothing.
+std::string id_attr(const DotStyle& style, const char* prefix, std::size_t index, const char* sep) {
+    return style.ids ? sep + std::string("id=\"") + prefix + std::to_string(index) + "\"" : "";
+}
+
 void write_state(std::ostringstream& o, const ChartGraph& g, int s, const DotStyle& style, int indent) {
     const auto& st = g.states[static_cast<std::size_t>(s)];
     const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
     const bool hot = contains(style.highlight_states, s);
     if (!st.composite) {
-        o << pad << node_id(g, s) << " [label=" << quoted(st.name)
+        o << pad << node_id(g, s) << " [label=" << quoted(st.name) << id_attr(style, "s", static_cast<std::size_t>(s), ", ")
           << (hot ? ", color=red, penwidth=2.5, fontcolor=red" : "") << "];\n";
         return;
     }
     if (s != 0) {
         o << pad << "subgraph cluster_" << s << " {\n"
           << pad << "  label=" << quoted(st.name) << "; style=rounded;"
-          << (hot ? " color=red; penwidth=2.5;" : "") << "\n";
+          << (hot ? " color=red; penwidth=2.5;" : "") << id_attr(style, "c", static_cast<std::size_t>(s), " ") << (style.ids ? ";" : "") << "\n";
     }
-    o << pad << "  init_" << s << " [shape=point, width=0.12];\n";
+    o << pad << "  init_" << s << " [shape=point, width=0.12" << id_attr(style, "i", static_cast<std::size_t>(s), ", ") << "];\n";
     for (int c : st.children) write_state(o, g, c, style, indent + 1);
     o << pad << "  init_" << s << " -> " << node_id(g, st.initial_child);
     if (g.states[static_cast<std::size_t>(st.initial_child)].composite)
@@ -60,7 +65,7 @@ std::string to_dot(const ChartGraph& g, const DotStyle& style) {
         const auto& r = g.rows[i];
         const auto& src = g.states[static_cast<std::size_t>(r.source)];
         const auto& tgt = g.states[static_cast<std::size_t>(r.target)];
-        o << "  " << node_id(g, r.source) << " -> " << node_id(g, r.target) << " [label=" << quoted(r.guard);
+        o << "  " << node_id(g, r.source) << " -> " << node_id(g, r.target) << " [label=" << quoted(r.guard) << id_attr(style, "r", i, ", ");
         // A composite's self-loop is drawn on its initial point: Graphviz
         // cannot clip an edge to the cluster it starts and ends in.
         if (r.source != r.target) {

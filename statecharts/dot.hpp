@@ -12,6 +12,7 @@ namespace forager {
 struct DotStyle {
     std::vector<int> highlight_rows;   // drawn in colour (a counterexample's path)
     std::vector<int> highlight_states;
+    bool ids = false; // id= on every state (s3), cluster (c3), initial point (i3) and row (r12): the replay page finds them by it
 };
 
 std::string to_dot(const ChartGraph& g, const DotStyle& style = {});

@@ -63,8 +63,10 @@ add_test(NAME cli.atomic_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/atomic_wr
 # forager-ev3: its hardware layer on the host, the ARM program under qemu.
 add_subdirectory(ev3)
 
-# The replay page in headless Chromium (Debian chromium).
-add_test(NAME replay.page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page_test.sh $<TARGET_FILE:forager>)
+# The replay pages (sim, brick trace, counterexample) in headless Chromium
+# (Debian chromium driven by playwright-core, installed by setup.sh test).
+add_test(NAME replay.page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page_test.sh $<TARGET_FILE:forager>
+         ${PROJECT_SOURCE_DIR}/build/node/node_modules)
 set_tests_properties(replay.page PROPERTIES LABELS chromium TIMEOUT 600)
 
 # The layers of docs/architecture.md: every #include points down (and the check

@@ -22,10 +22,12 @@ void Recorder::on_tick(const Tick& tick, MissionResult& res) {
     f.ultrasonic_cm = r.ultrasonic_cm;
     f.battery_mv = r.battery_mv;
     f.touch = r.touch;
-    f.predicates = to_string(tick.controller.predicates());
+    f.predicates = tick.controller.predicates();
     f.left = tick.command.left;
     f.right = tick.command.right;
     f.gripper = tick.command.gripper;
+    f.row = tick.controller.last_row();
+    f.fired = tick.controller.fired_row() >= 0;
     res.recording.frames.push_back(f);
     for (std::size_t i = 0; i < tick.world.object_count(); ++i) {
         res.recording.objects.push_back(tick.world.object(i).x);

@@ -1,43 +1,62 @@
 #!/usr/bin/env bash
-# The replay page in headless Chromium: opened at a time (#t=...), it shows the
-# state the trace has at that tick, and its canvas is not blank; the same for a
-# trace without poses, as forager-ev3 writes on a brick.
-# Usage: replay_page_test.sh FORAGER
+# The replay page: forager sim --html and forager replay (a simulated trace, a
+# brick's trace without poses, a checker's counterexample) write pages that
+# replay_page.mjs drives in headless Chromium; here the pages' size, bytes and
+# offline-ness, and the command line's bad inputs (exit 2, one line, nothing
+# written).
+# Usage: replay_page_test.sh FORAGER NODE_MODULES
 set -uo pipefail
 forager=$1
+modules=$2
+here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d /tmp/forager-replay.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 command -v chromium >/dev/null || fail "chromium is not installed (setup.sh installs it)"
-# --user-data-dir per run: parallel tests must not share a profile.
-dom() { timeout 120 chromium --headless --no-sandbox --disable-gpu --user-data-dir="$tmp/profile-$2" --dump-dom "file://$1" 2>/dev/null; }
-attr() { sed -n "s/.*<body[^>]* data-$1=\"\([^\"]*\)\".*/\1/p" "$2" | head -n 1; }
+[ -d "$modules/playwright-core" ] || fail "no playwright-core in $modules: run ./setup.sh test"
 
-"$forager" sim --chart fixed --seed 2 --duration 120 --trace "$tmp/run.csv" --html "$tmp/run.html" --svg "$tmp/run.svg" >/dev/null ||
-  fail "forager sim --html"
-grep -q '<script src=' "$tmp/run.html" && fail "the page loads an external script"
-grep -q '<polyline' "$tmp/run.svg" || fail "the SVG has no path"
-for at in 5 47.3 100; do
-  dom "$tmp/run.html#t=$at" "a$at" >"$tmp/dom.html" || fail "chromium could not open the page"
-  t=$(attr t "$tmp/dom.html"); state=$(attr state "$tmp/dom.html"); inked=$(attr inked "$tmp/dom.html")
-  [ -n "$t" ] && [ -n "$state" ] || fail "no state shown at t=$at"
-  want=$(awk -F, -v t="$t" 'NR > 1 && $1 == t { print $11; exit }' "$tmp/run.csv")
-  [ "$state" = "$want" ] || fail "at t=$t the page shows '$state', the trace has '$want'"
-  awk -v a="$at" -v t="$t" 'BEGIN { exit !(t <= a && a - t < 0.2) }' || fail "asked for t=$at, shown t=$t"
-  [ "${inked:-0}" -gt 20000 ] || fail "canvas nearly blank at t=$at ($inked pixels drawn)"
-  grep -q "id=\"state\">$state<" "$tmp/dom.html" || fail "state text not on the page at t=$at"
-done
+# The default 20-minute mission: at most 1 MB, the same bytes every time.
+"$forager" sim --seed 1 --trace "$tmp/run.csv" --html "$tmp/run.html" >/dev/null || fail "forager sim --html"
+size=$(stat -c %s "$tmp/run.html")
+[ "$size" -le 1000000 ] || fail "the seed-1 page is $size bytes (at most 1000000)"
+"$forager" sim --seed 1 --html "$tmp/again.html" >/dev/null || fail "forager sim --html (again)"
+cmp -s "$tmp/run.html" "$tmp/again.html" || fail "two runs of forager sim --seed 1 --html wrote different pages"
+grep -qE '<(script|link|img)[^>]* (src|href)=' "$tmp/run.html" && fail "the page loads an external resource"
+grep -q '<svg' "$tmp/run.html" || fail "the page has no chart drawing"
 
-# A brick's trace: no pose, no arena; the page still replays state and readings.
+# A brick's trace (no pose) and paper's home-area livelock.
 awk -F, 'BEGIN { OFS = "," } NR > 1 { $2 = ""; $3 = ""; $4 = "" } { print }' "$tmp/run.csv" >"$tmp/brick.csv"
-"$forager" replay "$tmp/brick.csv" --html "$tmp/brick.html" || fail "forager replay"
-dom "$tmp/brick.html#t=47.3" brick >"$tmp/dom.html" || fail "chromium could not open the brick page"
-t=$(attr t "$tmp/dom.html"); state=$(attr state "$tmp/dom.html")
-want=$(awk -F, -v t="$t" 'NR > 1 && $1 == t { print $11; exit }' "$tmp/run.csv")
-[ -n "$state" ] && [ "$state" = "$want" ] || fail "brick page at t=$t shows '$state', the trace has '$want'"
-[ "$(attr inked "$tmp/dom.html")" -gt 500 ] || fail "brick page canvas blank"
+"$forager" replay "$tmp/brick.csv" --html "$tmp/brick.html" || fail "forager replay brick.csv"
+"$forager" check --chart paper --trace-dir "$tmp/traces" >/dev/null
+[ -f "$tmp/traces/livelock-2.json" ] || fail "forager check --chart paper wrote no traces/livelock-2.json"
+cp "$tmp/traces/livelock-2.json" "$tmp/trap.json"
+"$forager" replay "$tmp/trap.json" --html "$tmp/trap.html" || fail "forager replay livelock-2.json"
+node "$here/replay_page.mjs" "$modules" "$tmp" || exit 1
+
+# Bad input: exit 2, one line naming what is wrong, no page.
+bad() { # NAME EXPECTED-TEXT COMMAND...: the command must fail so
+  local name=$1 want=$2 rc
+  shift 2
+  "$@" >/dev/null 2>"$tmp/err"
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2 ($(head -c 300 "$tmp/err"))"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$name: $(wc -l <"$tmp/err") lines of error: $(cat "$tmp/err")"
+  grep -qF -- "$want" "$tmp/err" || fail "$name: the error does not say '$want': $(cat "$tmp/err")"
+  [ ! -e "$tmp/out.html" ] || fail "$name: a page was written"
+}
 printf 't,x\n1,2\n' >"$tmp/bad.csv"
-"$forager" replay "$tmp/bad.csv" --html "$tmp/bad.html" 2>"$tmp/err" && fail "a bad trace was accepted"
-grep -q "bad.csv:1: not a forager trace" "$tmp/err" || fail "bad trace not named: $(cat "$tmp/err")"
-[ ! -e "$tmp/bad.html" ] || fail "a bad trace left a page"
+bad "a CSV that is not a trace" "bad.csv:1: not a forager trace" "$forager" replay "$tmp/bad.csv" --html "$tmp/out.html"
+printf '{"steps": []}\n' >"$tmp/bad.json"
+bad "JSON that is not a trace" "not a forager trace" "$forager" replay "$tmp/bad.json" --html "$tmp/out.html"
+printf '{"forager_trace": 1, ' >"$tmp/cut.json"
+bad "a cut JSON trace" "cut.json: not a forager trace" "$forager" replay "$tmp/cut.json" --html "$tmp/out.html"
+bad "a trace of another chart" "run.csv:" "$forager" replay "$tmp/run.csv" --chart paper --html "$tmp/out.html"
+grep -q -- "--chart" "$tmp/err" || fail "a trace of another chart: the error does not suggest --chart: $(cat "$tmp/err")"
+bad "an unwritable page (replay)" "$tmp/no/out.html" "$forager" replay "$tmp/run.csv" --html "$tmp/no/out.html"
+bad "an unwritable page (sim)" "$tmp/no/out.html" "$forager" sim --seed 1 --duration 5 --html "$tmp/no/out.html"
+# Without Graphviz the page cannot draw its chart: one line, nothing written.
+mkdir "$tmp/nodot"
+PATH="$tmp/nodot" "$forager" sim --seed 1 --duration 5 --html "$tmp/out.html" >/dev/null 2>"$tmp/err" && fail "sim --html without dot succeeded"
+grep -q "Graphviz" "$tmp/err" && [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "sim --html without dot: $(cat "$tmp/err")"
+[ ! -e "$tmp/out.html" ] || fail "sim --html without dot wrote a page"
 echo "replay page: ok"

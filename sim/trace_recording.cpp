@@ -1,0 +1,96 @@
+#include "sim/trace_recording.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/trace_csv.hpp"
+
+namespace forager::sim {
+namespace {
+
+// One CSV row's fields as a frame (state left for the caller). Throws
+// std::logic_error (std::stod's) on a field that is not a number.
+Frame frame_of(const std::vector<std::string>& c) {
+    Frame f;
+    f.t = std::stod(c[0]);
+    f.has_pose = !c[1].empty();
+    if (f.has_pose) {
+        f.x = std::stod(c[1]);
+        f.y = std::stod(c[2]);
+        f.heading = std::stod(c[3]);
+    }
+    f.floor_light = std::stod(c[4]);
+    f.gripper_light = std::stod(c[5]);
+    f.ultrasonic_cm = std::stod(c[6]);
+    f.touch = c[7] == "1";
+    f.battery_mv = std::stod(c[8]);
+    f.left = std::stoi(c[11]);
+    f.right = std::stoi(c[12]);
+    f.gripper = std::stoi(c[13]);
+    return f;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    if (!line.empty() && line.back() == ',') c.emplace_back(); // getline drops an empty last field
+    return c;
+}
+
+} // namespace
+
+Predicates predicates_from_string(const std::string& names) {
+    Predicates p;
+    if (names == "-") return p;
+    std::stringstream ss(names);
+    for (std::string name; ss >> name;) {
+        bool known = false;
+        for (Pred q : kAllPreds)
+            if (name == pred_name(q)) {
+                p.set(q);
+                known = true;
+            }
+        if (!known) throw std::runtime_error("unknown predicate '" + name + "'");
+    }
+    return p;
+}
+
+Recording recording_from_trace(const std::string& csv_path, Chart& chart) {
+    std::ifstream in(csv_path);
+    if (!in) throw std::runtime_error(csv_path + ": cannot open");
+    std::string line;
+    if (!std::getline(in, line) || line + "\n" != trace_csv_header())
+        throw std::runtime_error(csv_path + ":1: not a forager trace (header differs)");
+    Recording rec;
+    rec.has_arena = false;
+    rec.title = "forager replay " + csv_path;
+    chart.restart();
+    for (int line_no = 2; std::getline(in, line); ++line_no) {
+        const std::string where = csv_path + ":" + std::to_string(line_no) + ": ";
+        const std::vector<std::string> c = fields(line);
+        if (c.size() != 14) throw std::runtime_error(where + "expected 14 fields, found " + std::to_string(c.size()));
+        Frame f;
+        try {
+            f = frame_of(c);
+            f.predicates = predicates_from_string(c[9]);
+        } catch (const std::logic_error&) {
+            throw std::runtime_error(where + "a field is not a number");
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error(where + e.what());
+        }
+        // The chart fed this tick's predicates must land where the trace did.
+        const int row = chart.step(f.predicates);
+        f.fired = row >= 0;
+        f.row = row >= 0 ? row : (rec.frames.empty() ? -1 : rec.frames.back().row);
+        if (chart.active_path() != c[10])
+            throw std::runtime_error(where + "chart '" + chart.graph().name + "' reaches " + chart.active_path() + ", the trace has " +
+                                     c[10] + " (recorded with another chart? try --chart)");
+        f.state = rec.state_index(c[10]);
+        rec.frames.push_back(f);
+    }
+    return rec;
+}
+
+} // namespace forager::sim
