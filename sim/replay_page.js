@@ -5,14 +5,14 @@ const D = JSON.parse(document.getElementById('data').textContent);
 
 // The inverse of sim/replay_data.cpp's pack(): deltas, runs, runs of deltas.
 function unpack(p) {
-  let v = p.v;
-  if (p.k === 'r' || p.k === 'dr') {
-    const out = [];
-    for (let k = 0; k < v.length; k += 2) for (let n = 0; n < v[k + 1]; ++n) out.push(v[k]);
-    v = out;
-  }
-  if (p.k === 'd' || p.k === 'dr') { let s = 0; v = v.map(d => (s += d)); }
-  return p.q === 1 ? v : v.map(x => x / p.q);
+  const v = p.v, runs = p.k === 'r' || p.k === 'dr';
+  let n = v.length;
+  if (runs) { n = 0; for (let k = 1; k < v.length; k += 2) n += v[k]; }
+  const out = new Float64Array(n);
+  if (runs) { let j = 0; for (let k = 0; k < v.length; k += 2) out.fill(v[k], j, j += v[k + 1]); } else out.set(v);
+  if (p.k !== 'r') for (let j = 1; j < n; ++j) out[j] += out[j - 1];
+  if (p.q !== 1) for (let j = 0; j < n; ++j) out[j] /= p.q;
+  return out;
 }
 const F = {};
 for (const k in D.f) F[k] = unpack(D.f[k]);
