@@ -32,7 +32,7 @@ gtest_discover_tests(forager_wander_tests DISCOVERY_TIMEOUT 60)
 
 # The simulated world.
 add_executable(forager_sim_tests sim_world_test.cpp sim_scenario_test.cpp sim_sweep_test.cpp sim_picture_test.cpp
-  sim_faults_test.cpp sim_space_test.cpp)
+  sim_faults_test.cpp sim_space_test.cpp replay_data_test.cpp)
 target_compile_definitions(forager_sim_tests PRIVATE FORAGER_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(forager_sim_tests PRIVATE forager_sim GTest::gtest_main forager_warnings)
 target_sources(forager_sim_tests PRIVATE sim_margins_test.cpp)
