@@ -99,16 +99,23 @@ nlohmann::json objects_of(const Recording& rec) {
 }
 
 // The recording's events and every rest begun (a leaf whose phase is Rest
-// entered), by time: [t, kind, x, y].
+// entered), by time: [t, kind, x, y]. A trace has no world to say when an
+// object was gripped: there grasp and release are the chart's (a Grasp leaf,
+// a delivering leaf, entered).
 nlohmann::json events_of(const Recording& rec, const ChartGraph& chart) {
     std::vector<Event> events = rec.events;
     const std::vector<int> leaf = leaves_of(rec, chart);
-    const auto resting = [&](const Frame& f) {
-        return chart.states[static_cast<std::size_t>(leaf[static_cast<std::size_t>(f.state)])].phase == Phase::Rest;
+    const bool world = std::any_of(events.begin(), events.end(), [](const Event& e) { return e.kind == "grasp" || e.kind == "release"; });
+    const auto kind = [&](const Frame& f) -> const char* {
+        const StateInfo& s = chart.states[static_cast<std::size_t>(leaf[static_cast<std::size_t>(f.state)])];
+        if (s.phase == Phase::Rest) return "rest";
+        if (!world && s.phase == Phase::Grasp) return "grasp";
+        if (!world && s.delivers) return "release";
+        return nullptr;
     };
     for (std::size_t i = 0; i < rec.frames.size(); ++i)
-        if (resting(rec.frames[i]) && (i == 0 || !resting(rec.frames[i - 1])))
-            events.push_back({rec.frames[i].t, rec.frames[i].x, rec.frames[i].y, "rest"});
+        if (const char* k = kind(rec.frames[i]); k && (i == 0 || kind(rec.frames[i - 1]) != k))
+            events.push_back({rec.frames[i].t, rec.frames[i].x, rec.frames[i].y, k});
     std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
     nlohmann::json out = nlohmann::json::array();
     for (const Event& e : events)

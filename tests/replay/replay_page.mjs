@@ -103,6 +103,9 @@ async function steps(file, page) {
   if (h.path !== stateAt(t)) fail(`brick page at t=${t} highlights '${h.path}', the trace has '${stateAt(t)}'`);
   if (await page.isVisible('#arena')) fail('the brick page draws an arena without poses');
   if (await page.$$eval('#plots canvas', c => c.length) < 6) fail('the brick page lacks its plots');
+  if (!(await page.$$eval('#marks .mark', ms => ms.map(m => m.textContent))).some(s => s.startsWith('grasp')))
+    fail('the brick page marks no grasp (the chart\'s Grasp entered)');
+  await timeline(page);
   await steps('brick.html', page);
   await page.close();
 }
