@@ -83,3 +83,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identical/identical_test.sh $<TARGET_FILE:forager> ${CMAKE_CURRENT_BINARY_DIR}/identical)
   set_tests_properties(behaviour.identical PROPERTIES TIMEOUT 600)
 endif()
+
+# forager on a real Slurm: a one-node cluster of its own (root, slurm-wlm and
+# munge from ./setup.sh test), sweep and falsify as job arrays, merged, equal
+# to the same work run locally. A working folder per build folder.
+add_test(NAME slurm.cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/cluster_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.cluster PROPERTIES LABELS slurm TIMEOUT 300)

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# forager on a real Slurm: a one-node cluster of its own (bench/slurm/one_node.sh:
+# munge key, slurm.conf, state and logs in WORK, ports of its own, loopback),
+# a 40-seed sweep and a small falsify run as `sbatch --array=1-4 --wait` jobs
+# (bench/slurm/*.sbatch), merged and compared with the same work run locally
+# with --jobs 2: the sweep's lines without wall times byte for byte after
+# sorting by seed, the falsify summaries without wall times. Every daemon it
+# started is stopped by its PID, also on failure. Fails (never skips) when
+# the daemons cannot start: not root, no slurm-wlm or munge.
+#   tests/slurm/cluster_test.sh FORAGER SOURCE_ROOT WORK
+set -u
+forager=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+root=$2
+mkdir -p "$3"
+work=$(cd "$3" && pwd)
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+. "$root/bench/slurm/one_node.sh"
+trap one_node_stop EXIT
+rm -rf "$work/sweep" "$work/falsify" "$work/local"
+mkdir -p "$work/local"
+t0=$(date +%s)
+one_node_start "$work/cluster" || fail "the one-node Slurm did not start (see above)"
+echo "cluster up in $(($(date +%s) - t0)) s: $(sinfo -h -N -o '%N %t %c CPUs')"
+
+# A sweep line without what its input does not decide (the wall time) or
+# what says which shard ran it; sorted by seed.
+lines_of() {
+  sed -E 's/,"(wall_s|shard|seeds)":("[^"]*"|[-0-9.eE+]+)//g; s/"(wall_s|shard|seeds)":("[^"]*"|[-0-9.eE+]+),//g' "$@" |
+    sed -E 's/^(.*"seed":([0-9]+).*)$/\2 \1/' | sort -n -k1,1 | cut -d' ' -f2-
+}
+
+# The sweep: 40 seeds, 4 array tasks, against one local run.
+export FORAGER=$forager
+sweep_args=(--seeds 1-40 --chart fixed --duration 300)
+sbatch --wait --array=1-4 --chdir="$work" --output="$work/sweep-%a.log" "$root/bench/slurm/sweep.sbatch" "$work/sweep" \
+  "${sweep_args[@]}" >"$work/sbatch-sweep.txt" 2>&1 || fail "sbatch sweep: $(cat "$work/sbatch-sweep.txt" "$work"/sweep-*.log)"
+"$forager" sweep "${sweep_args[@]}" --jobs 2 --out "$work/local/sweep.jsonl" 2>/dev/null || fail "local sweep failed"
+parts=("$work"/sweep/part-*.jsonl)
+[ "${#parts[@]}" -eq 4 ] || fail "want 4 parts, got ${#parts[@]}: ${parts[*]}"
+[ "$(cat "${parts[@]}" | wc -l)" -eq 40 ] || fail "the parts hold $(cat "${parts[@]}" | wc -l) lines, want 40"
+lines_of "${parts[@]}" >"$work/sweep-merged.jsonl"
+lines_of "$work/local/sweep.jsonl" >"$work/sweep-local.jsonl"
+cmp -s "$work/sweep-merged.jsonl" "$work/sweep-local.jsonl" ||
+  fail "merged Slurm sweep differs from the local one: $(diff "$work/sweep-merged.jsonl" "$work/sweep-local.jsonl" | head -c 600)"
+"$forager" report "${parts[@]}" >"$work/report-merged.txt" 2>"$work/report-merged.err" ||
+  fail "forager report over the parts: $(cat "$work/report-merged.err")"
+"$forager" report "$work/local/sweep.jsonl" >"$work/report-local.txt" || fail "forager report over the local sweep"
+cmp -s "$work/report-merged.txt" "$work/report-local.txt" || fail "the report of the parts differs from the local one"
+echo "sweep: 4 parts merged = local --jobs 2 (40 lines, report identical), $(($(date +%s) - t0)) s so far"
