@@ -37,7 +37,8 @@ add_library(forager_sim STATIC
   recording.cpp
   svg.cpp
   replay_html.cpp
-  sweep_report.cpp)
+  sweep_report.cpp
+  sweep_merge.cpp)
 target_include_directories(forager_sim PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(forager_sim PUBLIC forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json Threads::Threads PRIVATE forager_warnings)

@@ -87,6 +87,10 @@ std::string mission_line(const SweepOptions& opt, std::uint64_t seed, const std:
     j["duration_s"] = mo.duration_s;
     j["faults"] = faults;
     j["strategy"] = strategy;
+    if (opt.shard_count > 1) { // the study's layout, for forager report to name a missing shard (sim/sweep_merge.hpp)
+        j["shard"] = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
+        j["seeds"] = std::to_string(opt.first_seed) + "-" + std::to_string(opt.last_seed);
+    }
     return j.dump() + "\n";
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -63,8 +64,63 @@ void count_rows(SweepGroup& g, const nlohmann::json& rows) {
 }
 } // namespace
 
-std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
+namespace {
+std::string name_of(const SweepGroup& g) {
+    return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.strategy.empty() ? "" : " {" + g.strategy + "}") +
+           (g.faults.empty() ? "" : " [" + g.faults + "]");
+}
+
+// One mission's line counted into its group.
+void count_line(SweepGroup& g, const nlohmann::json& j) {
+    ++g.missions;
+    const int delivered = j["delivered"].get<int>(), objects = j["objects"].get<int>();
+    g.delivered += delivered;
+    g.objects += objects;
+    bool failed = delivered < objects;
+    std::set<std::string> kinds;
+    for (const auto& f : j["failures"]) {
+        kinds.insert(f.at("kind").get<std::string>());
+        ++g.failures_of[f.at("kind").get<std::string>()];
+    }
+    for (const auto& k : kinds) {
+        ++g.missions_with[k];
+        failed = failed || k == "escaped" || k == "stuck" || k == "battery-stop";
+    }
+    if (!failed) ++g.complete;
+    for (const auto& t : j["collection_s"]) g.collection_s.push_back(t.get<double>());
+    if (j.contains("rows")) count_rows(g, j["rows"]);
+}
+
+// The line's group, made when it is the first of it.
+SweepGroup& group_of(std::vector<SweepGroup>& groups, const nlohmann::json& j) {
+    const std::string chart = j["chart"].get<std::string>();
+    const std::string scenario = j.value("scenario", std::string());
+    const std::string faults = j.value("faults", std::string());
+    const std::string strategy = j.value("strategy", std::string());
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const SweepGroup& x) {
+        return x.chart == chart && x.scenario == scenario && x.faults == faults && x.strategy == strategy;
+    });
+    if (g == groups.end()) g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, {}, 0, {}});
+    return *g;
+}
+
+// False when the line repeats a seed its group has counted (merge notes where).
+bool first_of_its_seed(SweepMerge& merge, const SweepGroup& g, const nlohmann::json& j, const std::string& file,
+                       const std::function<std::runtime_error(const std::string&)>& bad) {
+    if (!j.contains("seed")) return true; // no seed: nothing to tell repeats by
+    std::optional<ShardTag> tag;
+    if (j.contains("shard") || j.contains("seeds")) {
+        tag = parse_shard_tag(j.value("shard", std::string()), j.value("seeds", std::string()));
+        if (!tag) throw bad("'shard' is not I/N with 'seeds' A-B");
+    }
+    return note_seed(merge, name_of(g), j["seed"].get<std::uint64_t>(), file, tag);
+}
+} // namespace
+
+std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files, SweepMerge* merge) {
     std::vector<SweepGroup> groups;
+    SweepMerge own;
+    SweepMerge& m = merge ? *merge : own;
     for (const auto& file : files) {
         std::ifstream in(file);
         if (!in) throw std::runtime_error(file + ": cannot open");
@@ -74,37 +130,15 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
             ++line_no;
             if (line.empty()) continue;
             const auto j = nlohmann::json::parse(line, nullptr, false);
-            const auto bad = [&](const std::string& why) { return std::runtime_error(file + ":" + std::to_string(line_no) + ": " + why); };
+            const std::function<std::runtime_error(const std::string&)> bad = [&](const std::string& why) {
+                return std::runtime_error(file + ":" + std::to_string(line_no) + ": " + why);
+            };
             if (j.is_discarded() || !j.is_object()) throw bad("not JSON");
             for (const char* key : {"chart", "delivered", "objects", "collection_s", "failures"})
                 if (!j.contains(key)) throw bad(std::string("no '") + key + "'");
             try {
-                const std::string chart = j["chart"].get<std::string>();
-                const std::string scenario = j.value("scenario", std::string());
-                const std::string faults = j.value("faults", std::string());
-                const std::string strategy = j.value("strategy", std::string());
-                auto g = std::find_if(groups.begin(), groups.end(), [&](const SweepGroup& x) {
-                    return x.chart == chart && x.scenario == scenario && x.faults == faults && x.strategy == strategy;
-                });
-                if (g == groups.end())
-                    g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, {}, 0, {}});
-                ++g->missions;
-                const int delivered = j["delivered"].get<int>(), objects = j["objects"].get<int>();
-                g->delivered += delivered;
-                g->objects += objects;
-                bool failed = delivered < objects;
-                std::set<std::string> kinds;
-                for (const auto& f : j["failures"]) {
-                    kinds.insert(f.at("kind").get<std::string>());
-                    ++g->failures_of[f.at("kind").get<std::string>()];
-                }
-                for (const auto& k : kinds) {
-                    ++g->missions_with[k];
-                    failed = failed || k == "escaped" || k == "stuck" || k == "battery-stop";
-                }
-                if (!failed) ++g->complete;
-                for (const auto& t : j["collection_s"]) g->collection_s.push_back(t.get<double>());
-                if (j.contains("rows")) count_rows(*g, j["rows"]);
+                SweepGroup& g = group_of(groups, j);
+                if (first_of_its_seed(m, g, j, file, bad)) count_line(g, j);
             } catch (const nlohmann::json::exception&) {
                 throw bad("a field has the wrong type");
             }
@@ -114,10 +148,6 @@ std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files) {
 }
 
 namespace {
-std::string name_of(const SweepGroup& g) {
-    return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.strategy.empty() ? "" : " {" + g.strategy + "}") +
-           (g.faults.empty() ? "" : " [" + g.faults + "]");
-}
 // Missions that had a failure of `kind`, and how many failures of it there were (0 when none).
 int missions_with(const SweepGroup& g, const char* kind) {
     const auto it = g.missions_with.find(kind);

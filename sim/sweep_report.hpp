@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/sweep_merge.hpp"
+
 namespace forager::sim {
 
 struct SweepGroup {
@@ -28,8 +30,10 @@ Stats stats_of(std::vector<double> v);
 std::pair<double, double> wilson95(int k, int n);
 
 // Reads JSON-lines files written by `forager sweep`; throws std::runtime_error
-// naming file:line for a line that is not a mission record.
-std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files);
+// naming file:line for a line that is not a mission record. A seed its group
+// has counted already (in any file) is not counted again; `merge`, when
+// given, keeps where each seed and shard was read (merge_problems).
+std::vector<SweepGroup> read_sweeps(const std::vector<std::string>& files, SweepMerge* merge = nullptr);
 
 std::string format_sweeps(const std::vector<SweepGroup>& groups);
 // Physical row coverage, per group: each row of the group's chart (its source

@@ -13,6 +13,7 @@
 #include "sim/scenario.hpp"
 #include "sim/space.hpp"
 #include "sim/sweep.hpp"
+#include "sim/sweep_merge.hpp"
 #include "sim/sweep_report.hpp"
 #include "statecharts/charts.hpp"
 
@@ -146,8 +147,8 @@ TEST(SweepReport, ABadLineIsNamed) {
 
 namespace {
 // A sweep line of `chart` with these per-row tick counts (or none).
-std::string line_with_rows(const std::string& chart, const std::string& rows) {
-    return "{\"chart\":\"" + chart + "\",\"seed\":1,\"delivered\":0,\"objects\":9,\"collection_s\":[],\"failures\":[]" +
+std::string line_with_rows(const std::string& chart, const std::string& rows, int seed = 1) {
+    return "{\"chart\":\"" + chart + "\",\"seed\":" + std::to_string(seed) + ",\"delivered\":0,\"objects\":9,\"collection_s\":[],\"failures\":[]" +
            (rows.empty() ? "" : ",\"rows\":" + rows) + "}\n";
 }
 // "[n0,n1,...]": `rows` zeros but for the given (row, ticks).
@@ -191,7 +192,7 @@ TEST(SweepReport, RowCoverageCountsMissionsPerRowAndNamesTheRows) {
     const std::size_t n = graph.rows.size();
     const std::string out = temp_path("rows.jsonl");
     // Two missions: row 0 fires in both (5 and 2 ticks), the last row in one; every other row in neither.
-    { std::ofstream(out) << line_with_rows("fixed", counts(n, {{0, 5}, {n - 1, 1}})) << line_with_rows("fixed", counts(n, {{0, 2}})); }
+    { std::ofstream(out) << line_with_rows("fixed", counts(n, {{0, 5}, {n - 1, 1}})) << line_with_rows("fixed", counts(n, {{0, 2}}), 2); }
     const auto groups = read_sweeps({out});
     ASSERT_EQ(groups.size(), 1u);
     EXPECT_EQ(groups[0].missions_with_rows, 2);
@@ -269,4 +270,82 @@ TEST(Sweep, OverASpaceEachSeedRunsTheWorldItDraws) {
     EXPECT_EQ(groups[0].scenario, space);
     EXPECT_EQ(groups[0].objects, static_cast<long>(a.arena.objects.size() + b.arena.objects.size()));
     std::remove(out.c_str());
+}
+
+namespace {
+// A mission line of `chart` and `seed` delivering `delivered` of 9, with a shard tag when `shard` is given.
+std::string seed_line(std::uint64_t seed, int delivered, const std::string& shard = "", const std::string& seeds = "") {
+    return "{\"chart\":\"fixed\",\"seed\":" + std::to_string(seed) + ",\"delivered\":" + std::to_string(delivered) +
+           ",\"objects\":9,\"collection_s\":[],\"failures\":[]" +
+           (shard.empty() ? "" : ",\"shard\":\"" + shard + "\",\"seeds\":\"" + seeds + "\"") + "}\n";
+}
+} // namespace
+
+TEST(SweepMerge, ASeedInTwoPartsIsCountedOnceAndBothFilesAreNamed) {
+    const std::string a = temp_path("dup-a.jsonl"), b = temp_path("dup-b.jsonl");
+    { std::ofstream(a) << seed_line(1, 9) << seed_line(2, 9); }
+    { std::ofstream(b) << seed_line(2, 0) << seed_line(3, 0); } // seed 2 again, with another result: the first counts
+    SweepMerge m;
+    const auto groups = read_sweeps({a, b}, &m);
+    ASSERT_EQ(groups.size(), 1u);
+    EXPECT_EQ(groups[0].missions, 3);
+    EXPECT_EQ(groups[0].delivered, 18);
+    EXPECT_EQ(merge_problems(m), (std::vector<std::string>{"fixed: 1 seed in both " + a + " and " + b + " (2): counted once, from " + a}));
+    // The same file twice: every seed of it, once.
+    SweepMerge twice;
+    EXPECT_EQ(read_sweeps({a, a}, &twice)[0].missions, 2);
+    EXPECT_EQ(merge_problems(twice), (std::vector<std::string>{"fixed: 2 seeds twice in " + a + " (1, 2): counted once, from " + a}));
+    std::remove(a.c_str());
+    std::remove(b.c_str());
+}
+
+TEST(SweepMerge, AMissingOrUnfinishedShardIsNamedWithTheFilesRead) {
+    // Seeds 1-10 in 3 shards: 1 has 1, 4, 7, 10; 2 has 2, 5, 8; 3 (3, 6, 9) is missing.
+    const std::string p1 = temp_path("part-1.jsonl"), p2 = temp_path("part-2.jsonl");
+    { std::ofstream(p1) << seed_line(1, 9, "1/3", "1-10") << seed_line(4, 9, "1/3", "1-10") << seed_line(7, 9, "1/3", "1-10") << seed_line(10, 9, "1/3", "1-10"); }
+    { std::ofstream(p2) << seed_line(2, 9, "2/3", "1-10") << seed_line(8, 9, "2/3", "1-10"); } // 5 not run yet
+    SweepMerge m;
+    EXPECT_EQ(read_sweeps({p1, p2}, &m)[0].missions, 6);
+    EXPECT_EQ(merge_problems(m),
+              (std::vector<std::string>{"fixed: shard 2/3 of seeds 1-10 has 2 of its 3 seeds (in " + p2 + "; missing 5): run it again to resume",
+                                        "fixed: shard 3/3 of seeds 1-10 is missing (3 seeds: 3, 6, 9): no line of it in " + p1 + ", " + p2}));
+    // Whole: no problem. More shards than seeds: the empty ones are not missing.
+    { std::ofstream(p2) << seed_line(2, 9, "2/3", "1-10") << seed_line(5, 9, "2/3", "1-10") << seed_line(8, 9, "2/3", "1-10")
+                        << seed_line(3, 9, "3/3", "1-10") << seed_line(6, 9, "3/3", "1-10") << seed_line(9, 9, "3/3", "1-10")
+                        << seed_line(20, 9, "1/5", "20-21") << seed_line(21, 9, "2/5", "20-21"); }
+    SweepMerge whole;
+    EXPECT_EQ(read_sweeps({p1, p2}, &whole)[0].missions, 12);
+    EXPECT_EQ(merge_problems(whole), std::vector<std::string>{});
+    // A tag that is not I/N with A-B is named like any bad line.
+    { std::ofstream(p2) << seed_line(2, 9, "4/3", "1-10"); }
+    try {
+        read_sweeps({p2});
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), p2 + ":1: 'shard' is not I/N with 'seeds' A-B");
+    }
+    std::remove(p1.c_str());
+    std::remove(p2.c_str());
+}
+
+TEST(SweepMerge, ShardedLinesSayTheirShardAndSeedsAndOnlyThey) {
+    const std::string a = temp_path("tag-1.jsonl"), whole = temp_path("tag-whole.jsonl");
+    std::remove(a.c_str());
+    std::remove(whole.c_str());
+    SweepOptions o;
+    o.first_seed = 3;
+    o.last_seed = 5;
+    o.duration_s = 5;
+    o.shard_index = 2;
+    o.shard_count = 2;
+    o.out = a;
+    const std::atomic<bool> stop{false};
+    ASSERT_EQ(run_sweep(o, stop, nullptr), 1u); // seed 4
+    EXPECT_NE(slurp(a).find("\"seed\":4,\"seeds\":\"3-5\",\"shard\":\"2/2\""), std::string::npos) << slurp(a).substr(0, 400);
+    o.shard_index = o.shard_count = 1;
+    o.out = whole;
+    ASSERT_EQ(run_sweep(o, stop, nullptr), 3u);
+    EXPECT_EQ(slurp(whole).find("shard"), std::string::npos) << "an unsharded sweep's lines are as before";
+    std::remove(a.c_str());
+    std::remove(whole.c_str());
 }

@@ -93,24 +93,30 @@ Run add_sweep(CLI::App& app) {
 }
 
 Run add_report(CLI::App& app) {
-    auto* cmd = app.add_subcommand("report", "summarise sweep results per chart and scenario, beside Table 2");
+    auto* cmd = app.add_subcommand("report", "summarise sweep results per chart and scenario, beside Table 2; a seed in two files counts once, a repeat or a missing shard is named");
     struct Opts {
         std::vector<std::string> files;
         std::string md, svg, goal;
+        bool whole = false;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("files", o->files, "JSON-lines files written by forager sweep")->required()->check(CLI::ExistingFile);
     cmd->add_option("--md", o->md, "also write the comparison as a Markdown table to FILE");
     cmd->add_option("--svg", o->svg, "also draw time distributions and failure rates to FILE");
+    cmd->add_flag("--whole", o->whole, "exit 1 unless no seed repeats and every sharded sweep has all its shards and seeds");
     cmd->add_option("--goal", o->goal, "also write issue 15's goal table (every rate with its Wilson interval) as Markdown to FILE");
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
-        const auto groups = sim::read_sweeps(o->files);
+        sim::SweepMerge merge;
+        const auto groups = sim::read_sweeps(o->files, &merge);
         if (!o->md.empty()) write_file_atomic(o->md, sim::format_sweeps_markdown(groups));
         if (!o->svg.empty()) write_file_atomic(o->svg, sim::format_sweeps_svg(groups));
         if (!o->goal.empty()) write_file_atomic(o->goal, sim::format_goal_table(groups));
         std::cout << sim::format_sweeps(groups);
-        return 0;
+        // Parts that do not make whole studies: said last (and with --whole in the exit status too).
+        const auto problems = sim::merge_problems(merge);
+        for (const auto& p : problems) std::cerr << "forager report: " << p << "\n";
+        return problems.empty() || !o->whole ? 0 : 1;
     };
 }
 

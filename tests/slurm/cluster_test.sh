@@ -45,8 +45,18 @@ lines_of "${parts[@]}" >"$work/sweep-merged.jsonl"
 lines_of "$work/local/sweep.jsonl" >"$work/sweep-local.jsonl"
 cmp -s "$work/sweep-merged.jsonl" "$work/sweep-local.jsonl" ||
   fail "merged Slurm sweep differs from the local one: $(diff "$work/sweep-merged.jsonl" "$work/sweep-local.jsonl" | head -c 600)"
-"$forager" report "${parts[@]}" >"$work/report-merged.txt" 2>"$work/report-merged.err" ||
+"$forager" report --whole "${parts[@]}" >"$work/report-merged.txt" 2>"$work/report-merged.err" ||
   fail "forager report over the parts: $(cat "$work/report-merged.err")"
 "$forager" report "$work/local/sweep.jsonl" >"$work/report-local.txt" || fail "forager report over the local sweep"
 cmp -s "$work/report-merged.txt" "$work/report-local.txt" || fail "the report of the parts differs from the local one"
 echo "sweep: 4 parts merged = local --jobs 2 (40 lines, report identical), $(($(date +%s) - t0)) s so far"
+# A part left out is named, and so is a part given twice; neither passes --whole.
+if "$forager" report --whole "$work/sweep/part-1.jsonl" "$work/sweep/part-2.jsonl" "$work/sweep/part-4.jsonl" >/dev/null 2>"$work/report-3.err"; then
+  fail "forager report without part 3 exited 0"
+fi
+grep -q "shard 3/4 of seeds 1-40 is missing (10 seeds: 3, 7, 11, 15, 19, ...): no line of it in $work/sweep/part-1.jsonl, " \
+  "$work/report-3.err" || fail "forager report without part 3 did not name it: $(cat "$work/report-3.err")"
+if "$forager" report --whole "${parts[@]}" "$work/sweep/part-2.jsonl" >/dev/null 2>"$work/report-2.err"; then
+  fail "forager report with part 2 twice exited 0"
+fi
+grep -q "10 seeds twice in $work/sweep/part-2.jsonl" "$work/report-2.err" || fail "part 2 twice not named: $(cat "$work/report-2.err")"
