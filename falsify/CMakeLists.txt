@@ -10,6 +10,7 @@ add_library(forager_falsify STATIC
   artifacts.cpp
   replay.cpp
   from_checker.cpp
-  falsify.cpp)
+  falsify.cpp
+  shards.cpp)
 target_include_directories(forager_falsify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_falsify PUBLIC forager_sim forager_verify forager_charts forager_core PRIVATE forager_warnings)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
+#include "falsify/shards.hpp"
 #include "sim/svg.hpp"
 #include "sim/sweep_report.hpp"
 
@@ -102,6 +103,8 @@ void write_results(const FalsifyOptions& opt, const FalsifyResult& res) {
     }
     write_file_atomic(path_in(opt, "results.csv"), csv.str());
     write_file_atomic(path_in(opt, "summary.txt"), format_summary(opt, res));
+    // Last: a shard's folder with its record is a finished one (forager falsify --merge).
+    if (opt.shard_count > 1) write_file_atomic(path_in(opt, "trials.jsonl"), shard_record(opt, res));
 }
 
 } // namespace forager::falsify

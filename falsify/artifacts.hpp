@@ -8,7 +8,9 @@
 //                      counterexample as forager check --trace-dir writes it;
 //   results.csv        one row per trial in ARCH-COMP's validation form
 //                      (system, property, simulations, time, falsified, input, ...);
-//   summary.txt        the table format_summary prints.
+//   summary.txt        the table format_summary prints;
+//   trials.jsonl       with --shard I/N (N > 1), written last: the shard's record
+//                      that forager falsify --merge reads (falsify/shards.hpp).
 #include <string>
 
 #include "falsify/falsify.hpp"
@@ -37,7 +39,7 @@ sim::MissionOptions failure_outputs(const FalsifyOptions& opt, const Reported& r
 // for) and a chart-logic failure's counterexample into opt.out.
 void write_failure(const FalsifyOptions& opt, const Reported& r, const Outcome& last);
 
-// results.csv and summary.txt.
+// results.csv, summary.txt and a shard's trials.jsonl.
 void write_results(const FalsifyOptions& opt, const FalsifyResult& res);
 
 } // namespace forager::falsify

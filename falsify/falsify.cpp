@@ -173,7 +173,7 @@ FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(co
 
 namespace {
 // For each cover:ROW property: in which trials the row fired, or that it did not within the budget.
-std::string coverage_lines(const FalsifyOptions& opt, const FalsifyResult& r) {
+std::string coverage_lines(const FalsifyOptions& opt, std::size_t trials, const std::vector<SummaryLine>& failures) {
     const auto chart = make_chart(opt.chart, ExitMode::BackoffTurn);
     std::ostringstream o;
     for (const auto& p : parse_properties(opt.properties, chart->graph())) {
@@ -183,18 +183,32 @@ std::string coverage_lines(const FalsifyOptions& opt, const FalsifyResult& r) {
           << chart->graph().states[static_cast<std::size_t>(row.target)].path << "): ";
         int fired = 0;
         std::string first;
-        for (const auto& f : r.failures)
+        for (const auto& f : failures)
             if (f.property == p.name && ++fired == 1) first = f.file + ".toml";
         if (fired > 0)
-            o << "fired in " << fired << " of " << r.trials.size() << " trials (first: " << first << ")\n";
+            o << "fired in " << fired << " of " << trials << " trials (first: " << first << ")\n";
         else
-            o << "not reached within the budget (" << opt.budget << " simulations in each of " << r.trials.size() << " trials)\n";
+            o << "not reached within the budget (" << opt.budget << " simulations in each of " << trials << " trials)\n";
     }
     return o.str();
 }
 } // namespace
 
-std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
+std::vector<SummaryLine> summary_lines(const FalsifyResult& r) {
+    std::vector<SummaryLine> out;
+    char buf[256];
+    for (const auto& f : r.failures) {
+        std::snprintf(buf, sizeof buf, "%s.toml  %s trial %d, simulation %d: margin %.3f, %s; %s; %s\n", f.file.c_str(),
+                      method_name(f.method), f.trial, f.found.simulation, f.margin.value, class_text(f).c_str(),
+                      flakiness_text(f).c_str(), f.shrunk.status());
+        out.push_back({f.property, f.file, buf});
+    }
+    return out;
+}
+
+std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) { return format_summary(opt, r.trials, summary_lines(r)); }
+
+std::string format_summary(const FalsifyOptions& opt, const std::vector<TrialResult>& trials, const std::vector<SummaryLine>& failures) {
     std::ostringstream o;
     char buf[256];
     o << "forager falsify: chart " << opt.chart << ", space " << opt.space << ", property " << opt.properties << ", budget "
@@ -203,7 +217,7 @@ std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
     for (Method m : opt.methods) {
         int n = 0, k = 0;
         double sims = 0, wall = 0, search = 0;
-        for (const auto& t : r.trials) {
+        for (const auto& t : trials) {
             if (t.settings.method != m) continue;
             ++n;
             wall += t.wall_s;
@@ -223,13 +237,8 @@ std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r) {
         o << buf;
     }
     o << "(mean simulations over the falsified trials; search %: the share of the trials' wall time not spent in missions)\n";
-    o << coverage_lines(opt, r);
-    for (const auto& f : r.failures) {
-        std::snprintf(buf, sizeof buf, "%s.toml  %s trial %d, simulation %d: margin %.3f, %s; %s; %s\n", f.file.c_str(),
-                      method_name(f.method), f.trial, f.found.simulation, f.margin.value, class_text(f).c_str(),
-                      flakiness_text(f).c_str(), f.shrunk.status());
-        o << buf;
-    }
+    o << coverage_lines(opt, trials.size(), failures);
+    for (const auto& f : failures) o << f.text;
     return o.str();
 }
 

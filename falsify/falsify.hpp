@@ -85,8 +85,20 @@ private:
 // leaves no folder behind.
 FalsifyResult run_falsify(const FalsifyOptions& opt, const std::function<void(const Progress&)>& progress = nullptr);
 
+// What the summary says of one violation: its property, its file stem and its
+// line (kept in a shard's record, falsify/shards.hpp, for the merged summary).
+struct SummaryLine {
+    std::string property; // its name ("inside", "cover:12")
+    std::string file;     // "001-inside"
+    std::string text;     // "001-inside.toml  cem trial 1, simulation 4: margin ...\n"
+};
+std::vector<SummaryLine> summary_lines(const FalsifyResult& r);
+
 // The trials' table, method by method: falsified k/n with Wilson's 95% interval,
-// mean simulations to the first violation, wall time and the search's share of it.
+// mean simulations to the first violation, wall time and the search's share of it;
+// then the coverage goals and the violations.
 std::string format_summary(const FalsifyOptions& opt, const FalsifyResult& r);
+// The same from the trials and violation lines alone (as merged from shards).
+std::string format_summary(const FalsifyOptions& opt, const std::vector<TrialResult>& trials, const std::vector<SummaryLine>& failures);
 
 } // namespace forager::falsify

@@ -13,6 +13,7 @@
 #include "falsify/falsify.hpp"
 #include "falsify/from_checker.hpp"
 #include "falsify/replay.hpp"
+#include "falsify/shards.hpp"
 #include "sim/scenario_writer.hpp"
 #include "statecharts/charts.hpp"
 
@@ -220,6 +221,57 @@ TEST(Falsify, TheResultIsTheSameOnAnyNumberOfThreadsAndShards) {
         EXPECT_EQ(s->flaky_failed, w.flaky_failed) << w.file;
     }
     std::filesystem::remove_all(one.out);
+}
+
+namespace {
+// The summary of these trials with their wall times left out: what no two runs share.
+std::string summary_without_wall_times(const FalsifyOptions& opt, std::vector<TrialResult> trials, const std::vector<SummaryLine>& failures) {
+    for (auto& t : trials) t.wall_s = t.search_s = 0;
+    return format_summary(opt, trials, failures);
+}
+} // namespace
+
+TEST(Falsify, MergedShardsGiveTheUnshardedSummaryAndAMissingShardIsNamed) {
+    FalsifyOptions one = near_line_options("merge-whole");
+    one.trials = 3;
+    const FalsifyResult whole = run_falsify(one);
+    EXPECT_FALSE(std::filesystem::exists(one.out + "/trials.jsonl")) << "an unsharded run's folder is as before";
+    std::vector<std::string> dirs;
+    for (int i = 1; i <= 3; ++i) {
+        FalsifyOptions part = near_line_options("merge-" + std::to_string(i));
+        part.trials = 3;
+        part.shard_index = i;
+        part.shard_count = 3;
+        run_falsify(part);
+        dirs.push_back(part.out);
+    }
+    // In any order, a shard given twice counted once.
+    const MergedShards m = merge_shards({dirs[2], dirs[0], dirs[1], dirs[0]});
+    EXPECT_EQ(m.notes, std::vector<std::string>{"shard 1/3 twice: in " + dirs[0] + " and " + dirs[0] + " (counted once, from " + dirs[0] + ")"});
+    ASSERT_EQ(m.trials.size(), whole.trials.size());
+    ASSERT_FALSE(whole.failures.empty());
+    EXPECT_EQ(summary_without_wall_times(m.opt, m.trials, m.failures), summary_without_wall_times(one, whole.trials, summary_lines(whole)));
+    // A missing shard, or a shard of another study, stops the merge, naming it.
+    const auto refused = [](const std::vector<std::string>& d) {
+        try {
+            merge_shards(d);
+        } catch (const std::runtime_error& e) {
+            return std::string(e.what());
+        }
+        return std::string("merged");
+    };
+    EXPECT_EQ(refused({dirs[0], dirs[2]}), "shard 2/3 is missing: not among " + dirs[0] + ", " + dirs[2]);
+    EXPECT_EQ(refused({dirs[0], one.out}), one.out + ": no trials.jsonl: not a finished shard of forager falsify --shard I/N (still running, or stopped: run it again)");
+    FalsifyOptions other = near_line_options("merge-other");
+    other.trials = 3;
+    other.budget = 4;
+    other.shard_index = 2;
+    other.shard_count = 3;
+    run_falsify(other);
+    EXPECT_EQ(refused({dirs[0], other.out}), other.out + ": another study than " + dirs[0] + " (budget 4 against 8)");
+    for (const auto& d : dirs) std::filesystem::remove_all(d);
+    std::filesystem::remove_all(one.out);
+    std::filesystem::remove_all(other.out);
 }
 
 TEST(Falsify, AllReportsEveryPropertyAMissionViolates) {

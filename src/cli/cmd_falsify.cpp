@@ -13,6 +13,7 @@
 #include "falsify/falsify.hpp"
 #include "falsify/from_checker.hpp"
 #include "falsify/replay.hpp"
+#include "falsify/shards.hpp"
 #include "options/numeric.hpp"
 
 namespace forager::cli {
@@ -51,6 +52,14 @@ std::string command_line(const falsify::FalsifyOptions& o, const std::string& me
     return c.str();
 }
 
+// --merge: the shards' folders as one run's summary (exit 1 when it found a violation, as a run).
+int merge_shards(const std::vector<std::string>& dirs) {
+    const auto m = falsify::merge_shards(dirs);
+    for (const auto& note : m.notes) std::cerr << "forager falsify: " << note << "\n";
+    std::cout << falsify::format_summary(m.opt, m.trials, m.failures);
+    return m.failures.empty() ? 0 : 1;
+}
+
 void add_search_options(CLI::App& cmd, falsify::FalsifyOptions& o, std::string& methods) {
     add_chart_option(cmd, o.chart);
     cmd.add_option("--space", o.space, "a search-space file (spaces/*.toml): a scenario with [min, max] ranges")->check(CLI::ExistingFile);
@@ -87,8 +96,14 @@ Run add_falsify(CLI::App& app) {
     auto* out = cmd->add_option("--out", o->out, "the folder to write (scenarios, traces, pictures, results.csv, summary.txt)");
     auto* rep = cmd->add_option("--replay", *replay, "re-run every scenario in DIR (or one FILE) against its header's verdict")->check(CLI::ExistingPath);
     rep->excludes(out);
-    return [cmd, o, methods, replay, from_checker]() -> int {
+    auto merge = std::make_shared<std::vector<std::string>>();
+    cmd->add_option("--merge", *merge, "print the summary of the shards' folders DIR... (of --shard I/N runs) as one run's")
+        ->check(CLI::ExistingDirectory)
+        ->excludes(out)
+        ->excludes(rep);
+    return [cmd, o, methods, replay, from_checker, merge]() -> int {
         if (!cmd->parsed()) return -1;
+        if (!merge->empty()) return merge_shards(*merge);
         if (cmd->count("--jobs") == 0) o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         if (!replay->empty()) {
             const auto r = falsify::replay_scenarios(*replay, o->jobs);
@@ -98,7 +113,7 @@ Run add_falsify(CLI::App& app) {
             return 0;
         }
         if (o->out.empty() || o->space.empty() || (o->properties.empty() && !*from_checker))
-            throw CLI::RequiredError("falsify needs --space, --property (or --from-checker) and --out, or --replay");
+            throw CLI::RequiredError("falsify needs --space, --property (or --from-checker) and --out, or --replay, or --merge");
         o->methods = read_methods(*methods);
         o->command = command_line(*o, *methods, *from_checker);
         const bool tty = isatty(STDERR_FILENO) != 0;

@@ -10,7 +10,7 @@
 #   tests/slurm/cluster_test.sh FORAGER SOURCE_ROOT WORK
 set -u
 forager=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-root=$2
+root=$(cd "$2" && pwd)
 mkdir -p "$3"
 work=$(cd "$3" && pwd)
 fail() {
@@ -60,3 +60,43 @@ if "$forager" report --whole "${parts[@]}" "$work/sweep/part-2.jsonl" >/dev/null
   fail "forager report with part 2 twice exited 0"
 fi
 grep -q "10 seeds twice in $work/sweep/part-2.jsonl" "$work/report-2.err" || fail "part 2 twice not named: $(cat "$work/report-2.err")"
+
+# falsify: 6 trials of each method as 4 array tasks (shards of 2, 2, 1 and 1
+# trials), merged, against one local run.
+falsify_args=(--chart fixed --space "$root/tests/falsify/near-line-space.toml" --property inside,no-stuck,cover:3
+  --trials 6 --budget 8 --flaky 2 --shrink-budget 10)
+sbatch --wait --array=1-4 --chdir="$work" --output="$work/falsify-%a.log" "$root/bench/slurm/falsify.sbatch" "$work/falsify" \
+  "${falsify_args[@]}" >"$work/sbatch-falsify.txt" 2>&1 || fail "sbatch falsify: $(cat "$work/sbatch-falsify.txt" "$work"/falsify-*.log)"
+rc=0
+"$forager" falsify "${falsify_args[@]}" --jobs 2 --out "$work/local/falsify" >"$work/falsify-local.txt" || rc=$?
+[ "$rc" -le 1 ] || fail "local falsify exited $rc"
+rc_merged=0
+"$forager" falsify --merge "$work"/falsify/shard-* >"$work/falsify-merged.txt" 2>"$work/falsify-merged.err" || rc_merged=$?
+[ "$rc_merged" = "$rc" ] || fail "falsify --merge exited $rc_merged, the local run $rc: $(cat "$work/falsify-merged.err")"
+# The summary without its two wall-time columns (missions s, search %).
+summary_of() { sed -E '/^(corners|uniform|cem) /s/ +[0-9.]+ +[0-9.]+$//' "$1"; }
+cmp -s <(summary_of "$work/falsify-merged.txt") <(summary_of "$work/falsify-local.txt") ||
+  fail "merged falsify summary differs from the local one: $(diff <(summary_of "$work/falsify-merged.txt") <(summary_of "$work/falsify-local.txt"))"
+found=$(grep -c '\.toml  ' "$work/falsify-local.txt")
+[ "$found" -ge 1 ] || fail "the falsify run found nothing: a comparison of empty summaries"
+# Every file a violation left, in exactly one shard, the same as the local
+# run's but for the header lines that quote the command (--shard, --out).
+for f in "$work"/local/falsify/*; do
+  name=$(basename "$f")
+  case $name in results.csv | summary.txt) continue ;; esac
+  copies=("$work"/falsify/shard-*/"$name")
+  [ "${#copies[@]}" -eq 1 ] && [ -f "${copies[0]}" ] || fail "falsify's $name is in ${#copies[@]} shards"
+  cmp -s <(sed -E '/^# (found by|replay): /d' "$f") <(sed -E '/^# (found by|replay): /d' "${copies[0]}") ||
+    fail "falsify's $name differs between ${copies[0]} and the local run"
+done
+# results.csv: the shards' rows are the local run's, but for the wall time.
+rows_of() { tail -n +2 -q "$@" | sed -E 's/^([^,]*,"[^"]*",[^,]*,)[0-9.]+,/\1-,/' | sort; }
+cmp -s <(rows_of "$work"/falsify/shard-*/results.csv) <(rows_of "$work/local/falsify/results.csv") ||
+  fail "the shards' results.csv rows differ from the local run's"
+# A shard left out stops the merge, naming it.
+if "$forager" falsify --merge "$work/falsify/shard-1" "$work/falsify/shard-2" "$work/falsify/shard-4" >/dev/null 2>"$work/merge-3.err"; then
+  fail "falsify --merge without shard 3 exited 0"
+fi
+grep -q "shard 3/4 is missing: not among $work/falsify/shard-1, $work/falsify/shard-2, $work/falsify/shard-4" "$work/merge-3.err" ||
+  fail "falsify --merge without shard 3 did not name it: $(cat "$work/merge-3.err")"
+echo "falsify: 4 shards merged = local --jobs 2 ($found violations, every file the same), $(($(date +%s) - t0)) s in all"
