@@ -72,7 +72,8 @@ SlurmdParameters=config_overrides
 ReturnToService=2
 SlurmctldTimeout=30
 SlurmdTimeout=30
-MinJobAge=300
+# sbatch --wait sleeps 2 s, then 4 times longer (up to 32 s) while under MinJobAge/2: 4 keeps it at 2 s
+MinJobAge=4
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=one Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF

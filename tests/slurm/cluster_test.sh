@@ -49,7 +49,16 @@ cmp -s "$work/sweep-merged.jsonl" "$work/sweep-local.jsonl" ||
   fail "forager report over the parts: $(cat "$work/report-merged.err")"
 "$forager" report "$work/local/sweep.jsonl" >"$work/report-local.txt" || fail "forager report over the local sweep"
 cmp -s "$work/report-merged.txt" "$work/report-local.txt" || fail "the report of the parts differs from the local one"
-echo "sweep: 4 parts merged = local --jobs 2 (40 lines, report identical), $(($(date +%s) - t0)) s so far"
+# A task killed mid-part and run again alone resumes it: keep part 2's first 6
+# lines and half of the 7th, and resubmit shard 2 of 4 alone.
+head -n 6 "$work/sweep/part-2.jsonl" >"$work/part-2.cut"
+tail -n 4 "$work/sweep/part-2.jsonl" | head -n 1 | head -c 50 >>"$work/part-2.cut"
+mv "$work/part-2.cut" "$work/sweep/part-2.jsonl"
+FORAGER_SHARDS=4 sbatch --wait --array=2 --chdir="$work" --output="$work/resume-%a.log" "$root/bench/slurm/sweep.sbatch" "$work/sweep" \
+  "${sweep_args[@]}" >"$work/sbatch-resume.txt" 2>&1 || fail "sbatch resume: $(cat "$work/sbatch-resume.txt" "$work"/resume-*.log)"
+grep -q "^forager sweep: 4 missions written" "$work/resume-2.log" || fail "shard 2 did not resume with 4 missions: $(cat "$work/resume-2.log")"
+cmp -s <(lines_of "${parts[@]}") "$work/sweep-local.jsonl" || fail "the resumed part 2 differs from the local sweep"
+echo "sweep: 4 parts merged = local --jobs 2 (40 lines, report identical; part 2 resumed), $(($(date +%s) - t0)) s so far"
 # A part left out is named, and so is a part given twice; neither passes --whole.
 if "$forager" report --whole "$work/sweep/part-1.jsonl" "$work/sweep/part-2.jsonl" "$work/sweep/part-4.jsonl" >/dev/null 2>"$work/report-3.err"; then
   fail "forager report without part 3 exited 0"
@@ -93,6 +102,15 @@ done
 rows_of() { tail -n +2 -q "$@" | sed -E 's/^([^,]*,"[^"]*",[^,]*,)[0-9.]+,/\1-,/' | sort; }
 cmp -s <(rows_of "$work"/falsify/shard-*/results.csv) <(rows_of "$work/local/falsify/results.csv") ||
   fail "the shards' results.csv rows differ from the local run's"
+# Resubmitted, a finished shard is skipped and an unfinished one (no
+# trials.jsonl: killed before its end) runs again from its start.
+rm "$work/falsify/shard-3/trials.jsonl"
+FORAGER_SHARDS=4 sbatch --wait --array=3-4 --chdir="$work" --output="$work/refalsify-%a.log" "$root/bench/slurm/falsify.sbatch" \
+  "$work/falsify" "${falsify_args[@]}" >"$work/sbatch-refalsify.txt" 2>&1 || fail "sbatch falsify again: $(cat "$work/sbatch-refalsify.txt")"
+grep -q "shard 4/4 is finished" "$work/refalsify-4.log" || fail "finished shard 4 ran again: $(cat "$work/refalsify-4.log")"
+[ -f "$work/falsify/shard-3/trials.jsonl" ] || fail "unfinished shard 3 did not run again: $(cat "$work/refalsify-3.log")"
+"$forager" falsify --merge "$work"/falsify/shard-* >"$work/falsify-merged.txt" 2>&1 || [ $? -le 1 ] || fail "falsify --merge after the rerun"
+cmp -s <(summary_of "$work/falsify-merged.txt") <(summary_of "$work/falsify-local.txt") || fail "merged falsify summary after the rerun differs"
 # A shard left out stops the merge, naming it.
 if "$forager" falsify --merge "$work/falsify/shard-1" "$work/falsify/shard-2" "$work/falsify/shard-4" >/dev/null 2>"$work/merge-3.err"; then
   fail "falsify --merge without shard 3 exited 0"
