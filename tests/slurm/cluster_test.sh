@@ -22,7 +22,7 @@ trap one_node_stop EXIT
 rm -rf "$work/sweep" "$work/falsify" "$work/local"
 mkdir -p "$work/local"
 t0=$(date +%s)
-one_node_start "$work/cluster" || fail "the one-node Slurm did not start (see above)"
+one_node_start "$work/cluster" 2>"$work/start.err" || fail "the one-node Slurm did not start: $(cat "$work/start.err")"
 echo "cluster up in $(($(date +%s) - t0)) s: $(sinfo -h -N -o '%N %t %c CPUs')"
 
 # A sweep line without what its input does not decide (the wall time) or
