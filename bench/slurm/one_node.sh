@@ -94,6 +94,33 @@ one_node_munged() {
     one_node_fail "munged did not start: $(tail -3 "$dir/munge/munged.log" "$dir/munge/munged.out" 2>/dev/null)"
 }
 
+# Daemons an earlier run in this folder left behind (killed before its trap
+# ran): their pid files are here and their command lines name this folder.
+one_node_stop_stale() {
+  local dir=$1 f pid
+  # Its jobs still running first (slurmstepd and the job's processes keep
+  # SLURM_CONF of this folder in their environment; sbatch passes it on).
+  for f in /proc/[0-9]*/environ; do
+    pid=${f#/proc/}
+    pid=${pid%/environ}
+    [ "$pid" != $$ ] && [ "$pid" != "$PPID" ] || continue
+    tr '\0' '\n' 2>/dev/null <"$f" | grep -qxF "SLURM_CONF=$dir/slurm.conf" || continue
+    if grep -q '^slurmstepd' "/proc/$pid/cmdline" 2>/dev/null || tr '\0' '\n' 2>/dev/null <"$f" | grep -q '^SLURM_JOB_ID='; then
+      echo "one_node: stopping PID $pid, a job of an earlier run in $dir" >&2
+      kill "$pid" 2>/dev/null || true
+    fi
+  done
+  for f in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/munge/munged.pid"; do
+    [ -f "$f" ] || continue
+    pid=$(cat "$f")
+    if [ -n "$pid" ] && tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" | grep -qF "$dir/"; then
+      echo "one_node: stopping PID $pid left by an earlier run in $dir" >&2
+      kill "$pid" 2>/dev/null || true
+      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    fi
+  done
+}
+
 one_node_start() {
   local dir host port b
   dir=$(mkdir -p "$1" && cd "$1" && pwd)
@@ -101,6 +128,7 @@ one_node_start() {
   for b in munged slurmctld slurmd sbatch sinfo scontrol ss; do
     command -v "$b" >/dev/null || { one_node_fail "no '$b' on PATH: run ./setup.sh test (slurm-wlm, munge)"; return 1; }
   done
+  one_node_stop_stale "$dir"
   # A clean folder each time: no state of an earlier run (its jobs, its node) comes back.
   rm -rf "$dir/state" "$dir/spool" "$dir/munge" "$dir"/*.log "$dir"/*.pid
   mkdir -p "$dir/state" "$dir/spool"

@@ -19,6 +19,7 @@ fail() {
 }
 . "$root/bench/slurm/one_node.sh"
 trap one_node_stop EXIT
+trap 'exit 1' INT TERM # so that the EXIT trap stops the daemons when CTest gives up on the test
 rm -rf "$work/sweep" "$work/falsify" "$work/local"
 mkdir -p "$work/local"
 t0=$(date +%s)
