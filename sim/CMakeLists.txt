@@ -41,7 +41,8 @@ add_library(forager_sim STATIC
   chart_svg.cpp
   trace_recording.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page_assets.hpp
-  sweep_report.cpp)
+  sweep_report.cpp
+  sweep_merge.cpp)
 # The replay page's script and style, kept as files of their own, embedded as
 # string constants (cmake/embed_text.cmake) whenever they change.
 set(replay_assets ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.js ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.css)
