@@ -32,7 +32,7 @@ gtest_discover_tests(forager_wander_tests DISCOVERY_TIMEOUT 60)
 
 # The simulated world.
 add_executable(forager_sim_tests sim_world_test.cpp sim_scenario_test.cpp sim_sweep_test.cpp sim_picture_test.cpp
-  sim_faults_test.cpp sim_space_test.cpp)
+  sim_faults_test.cpp sim_space_test.cpp replay_data_test.cpp)
 target_compile_definitions(forager_sim_tests PRIVATE FORAGER_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(forager_sim_tests PRIVATE forager_sim GTest::gtest_main forager_warnings)
 target_sources(forager_sim_tests PRIVATE sim_margins_test.cpp)
@@ -63,8 +63,10 @@ add_test(NAME cli.atomic_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/atomic_wr
 # forager-ev3: its hardware layer on the host, the ARM program under qemu.
 add_subdirectory(ev3)
 
-# The replay page in headless Chromium (Debian chromium).
-add_test(NAME replay.page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page_test.sh $<TARGET_FILE:forager>)
+# The replay pages (sim, brick trace, counterexample) in headless Chromium
+# (Debian chromium driven by playwright-core, installed by setup.sh test).
+add_test(NAME replay.page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page_test.sh $<TARGET_FILE:forager>
+         ${PROJECT_SOURCE_DIR}/build/node/node_modules)
 set_tests_properties(replay.page PROPERTIES LABELS chromium TIMEOUT 600)
 
 # The layers of docs/architecture.md: every #include points down (and the check
@@ -83,4 +85,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identical/identical_test.sh $<TARGET_FILE:forager> ${CMAKE_CURRENT_BINARY_DIR}/identical)
   set_tests_properties(behaviour.identical PROPERTIES TIMEOUT 600)
 endif()
+
+# forager on a real Slurm: a one-node cluster of its own (root, slurm-wlm and
+# munge from ./setup.sh test), sweep and falsify as job arrays, merged, equal
+# to the same work run locally. A working folder per build folder.
+add_test(NAME slurm.cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/cluster_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.cluster PROPERTIES LABELS slurm TIMEOUT 300)
+
+# forager export: Qt SCXML against MSM, Mermaid through mermaid, the docs' blocks (tests/export).
 add_subdirectory(export)
