@@ -12,18 +12,25 @@ else()
   set(scxml_runner "missing: Qt6 Core and Scxml were not found when cmake ran: run ./setup.sh test")
 endif()
 # Each sequence gets a freshly compiled Qt machine (about 5 ms; 3.5 times that
-# under ASan, hence the timeout): 10,000 sequences per chart and exit mode for
+# under ASan): 10,000 sequences per chart and exit mode for
 # paper and fixed, 2,000 for fixed-v1. Under ASan no Qt leak is reported (no
 # suppression needed).
+# The sanitizer build checks the runner's memory, not the equivalence again (the
+# release build's 10,000 per chart and mode do): 1,000 there keep .ci/run's
+# second suite minutes shorter.
+string(FIND "${CMAKE_CXX_FLAGS}" "sanitize=address" sanitized)
 foreach(chart paper fixed fixed-v1)
   set(sequences 10000)
   if(chart STREQUAL "fixed-v1")
     set(sequences 2000)
   endif()
+  if(sanitized GREATER -1)
+    set(sequences 1000)
+  endif()
   foreach(exit backoff-turn edge-follow)
     add_test(NAME export.scxml_vs_msm.${chart}.${exit}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" ${chart} ${exit} ${sequences})
-    set_tests_properties(export.scxml_vs_msm.${chart}.${exit} PROPERTIES TIMEOUT 1800 LABELS qt)
+    set_tests_properties(export.scxml_vs_msm.${chart}.${exit} PROPERTIES TIMEOUT 900 LABELS qt)
   endforeach()
 endforeach()
 # Shown to fail: the export with rows in table order, or with self-loops that stay put.
