@@ -4,21 +4,10 @@
 
 #include "replay_page_assets.hpp"
 #include "sim/replay_data.hpp"
+#include "statecharts/xml_text.hpp"
 
 namespace forager::sim {
 namespace {
-
-std::string escaped(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
-    }
-    return out;
-}
 
 // The controls: play/pause, one tick back and on, speed (x real time, or a
 // counterexample's steps per second), the clock and the active state.
@@ -39,7 +28,7 @@ std::string replay_html(const Recording& rec, const ChartGraph& chart, const std
     std::string json = replay_data(rec, chart, params).dump();
     // A "</script>" inside the data must not end the script element.
     for (std::size_t p = json.find("</"); p != std::string::npos; p = json.find("</", p + 2)) json.replace(p, 2, "<\\/");
-    const std::string title = escaped(rec.title.empty() ? "forager replay" : rec.title);
+    const std::string title = xml_escaped(rec.title.empty() ? "forager replay" : rec.title);
     std::ostringstream o;
     o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << title << "</title>\n<style>"
       << kReplayPageCss << "</style></head>\n<body>\n<h3>" << title << "</h3>\n"
@@ -47,7 +36,7 @@ std::string replay_html(const Recording& rec, const ChartGraph& chart, const std
       << "<input id=\"time\" type=\"range\" min=\"0\" step=\"1\" value=\"0\" aria-label=\"tick\">\n<main>\n<div id=\"left\">"
       << "<canvas id=\"arena\"></canvas>\n<div id=\"band\"><canvas id=\"tl\"></canvas><div id=\"cursor\"></div>"
       << "<div id=\"legend\"></div><div id=\"marks\"></div></div>\n<div id=\"plots\"></div>\n</div>\n"
-      << "<div id=\"right\"><div id=\"charthead\">chart '" << escaped(chart.name) << "' zoom <select id=\"zoom\">"
+      << "<div id=\"right\"><div id=\"charthead\">chart '" << xml_escaped(chart.name) << "' zoom <select id=\"zoom\">"
       << "<option>fit</option><option value=\"0.5\" selected>50%</option><option value=\"0.75\">75%</option>"
       << "<option value=\"1\">100%</option></select></div>\n<div id=\"chart\">" << chart_svg << "</div>\n"
       << "<div id=\"panel\"><pre id=\"row\"></pre>"

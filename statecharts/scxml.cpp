@@ -5,20 +5,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "statecharts/xml_text.hpp"
+
 namespace forager {
 namespace {
-
-std::string xml_escaped(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
-    }
-    return out;
-}
 
 // Text inside an XML comment: anything but "--".
 std::string comment_safe(std::string s) {

@@ -1,0 +1,20 @@
+#pragma once
+// Text inside XML and HTML (SCXML conditions, the replay page's labels): the
+// five characters markup reads as its own.
+#include <string>
+
+namespace forager {
+
+inline std::string xml_escaped(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '&') out += "&amp;";
+        else if (c == '<') out += "&lt;";
+        else if (c == '>') out += "&gt;";
+        else if (c == '"') out += "&quot;";
+        else out += c;
+    }
+    return out;
+}
+
+} // namespace forager
