@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 # Every tool a test runs is here or in a minimal Debian 12 (universal-ctags:
-# style.function_length; file: ev3.package; clang: the fuzz build).
+# style.function_length; file: ev3.package; clang: the fuzz build; iproute2's
+# ss: slurm.cluster's free ports).
 packages=(
   cmake ninja-build g++ git
   libboost-dev libbox2d-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev
@@ -17,7 +18,7 @@ packages=(
   clang libclang-rt-14-dev
   chromium
   qt6-scxml-dev
-  slurm-wlm munge
+  slurm-wlm munge iproute2
 )
 # Node.js runs the browser tests (tests/browser); Debian's npm brings it where
 # the machine has none of its own.

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <utility>
 #include <stdexcept>
@@ -17,9 +18,17 @@ namespace {
 // command may run under a file-size limit (tests/cli/atomic_write_test.sh).
 std::pair<std::string, int> run_dot(const std::string& dot_text) {
     int in[2], out[2];
-    if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("cannot run Graphviz's dot: no pipe");
+    if (pipe(in) != 0) throw std::runtime_error("cannot run Graphviz's dot: no pipe");
+    if (pipe(out) != 0) {
+        close(in[0]);
+        close(in[1]);
+        throw std::runtime_error("cannot run Graphviz's dot: no pipe");
+    }
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("cannot run Graphviz's dot: no process");
+    if (pid < 0) {
+        for (int fd : {in[0], in[1], out[0], out[1]}) close(fd);
+        throw std::runtime_error("cannot run Graphviz's dot: no process");
+    }
     if (pid == 0) {
         dup2(in[0], 0);
         dup2(out[1], 1);
@@ -35,6 +44,7 @@ std::pair<std::string, int> run_dot(const std::string& dot_text) {
     void (*was)(int) = std::signal(SIGPIPE, SIG_IGN);
     for (std::size_t done = 0; done < dot_text.size();) {
         const ssize_t n = write(in[1], dot_text.data() + done, dot_text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
         if (n <= 0) break;
         done += static_cast<std::size_t>(n);
     }
@@ -42,10 +52,16 @@ std::pair<std::string, int> run_dot(const std::string& dot_text) {
     close(in[1]);
     std::string result;
     char buf[4096];
-    for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) result.append(buf, static_cast<std::size_t>(n));
+    for (;;) {
+        const ssize_t n = read(out[0], buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        result.append(buf, static_cast<std::size_t>(n));
+    }
     close(out[0]);
     int status = 0;
-    waitpid(pid, &status, 0);
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     return {result, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
 }
 
@@ -75,8 +91,9 @@ std::string chart_svg(const ChartGraph& g) {
     style.ids = true;
     std::string svg = svg_of(to_dot(g, style));
     svg.erase(0, svg.find("<svg"));
-    // Graphviz's version comment would tie the page's bytes to it; the titles
-    // are node names, no help as tooltips.
+    // Graphviz's version comment goes (the layout is still Graphviz's: the
+    // page's bytes, behaviour.identical's seed1.html among them, are those of
+    // Debian 12's graphviz); the titles are node names, no help as tooltips.
     strip(svg, "<!--", "-->\n");
     strip(svg, "<title>", "</title>\n");
     return svg;

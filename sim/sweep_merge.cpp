@@ -12,34 +12,44 @@ std::optional<ShardTag> parse_shard_tag(const std::string& shard, const std::str
     char end = 0;
     if (std::sscanf(shard.c_str(), "%d/%d%c", &t.index, &t.count, &end) != 2) return std::nullopt;
     if (std::sscanf(seeds.c_str(), "%llu-%llu%c", &a, &b, &end) != 2) return std::nullopt;
-    if (t.count < 1 || t.index < 1 || t.index > t.count || a > b) return std::nullopt;
+    if (t.count < 1 || t.index < 1 || t.index > t.count || a > b || b - a >= 1000000000000ULL) return std::nullopt;
     t.first_seed = a;
     t.last_seed = b;
     return t;
 }
 
-std::vector<std::uint64_t> shard_seeds(const ShardTag& t) {
+std::uint64_t shard_size(const ShardTag& t) {
+    const std::uint64_t first = t.first_seed + static_cast<std::uint64_t>(t.index - 1);
+    if (first > t.last_seed) return 0; // more shards than seeds: this one has none
+    return (t.last_seed - first) / static_cast<std::uint64_t>(t.count) + 1;
+}
+
+std::vector<std::uint64_t> absent_seeds(const ShardTag& t, const std::set<std::uint64_t>& have, std::size_t most) {
     std::vector<std::uint64_t> out;
-    for (std::uint64_t s = t.first_seed + static_cast<std::uint64_t>(t.index - 1); s <= t.last_seed;
-         s += static_cast<std::uint64_t>(t.count))
-        out.push_back(s);
+    const auto step = static_cast<std::uint64_t>(t.count);
+    const std::uint64_t n = shard_size(t);
+    std::uint64_t s = t.first_seed + static_cast<std::uint64_t>(t.index - 1);
+    for (std::uint64_t k = 0; k < n && out.size() < most; ++k, s += step)
+        if (!have.count(s)) out.push_back(s);
     return out;
 }
 
 bool note_seed(SweepMerge& m, const std::string& group, std::uint64_t seed, const std::string& file,
-               const std::optional<ShardTag>& tag) {
+               const std::optional<ShardTag>& tag, std::size_t content) {
     if (std::find(m.files.begin(), m.files.end(), file) == m.files.end()) m.files.push_back(file);
+    SweepMerge::Study* st = nullptr;
     if (tag) {
-        auto& st = m.studies[{group, tag->first_seed, tag->last_seed, tag->count}];
-        st.layout = *tag;
-        st.files_of[tag->index].insert(file);
+        st = &m.studies[{group, tag->first_seed, tag->last_seed, tag->count}];
+        st->layout = *tag;
+        st->files_of[tag->index].insert(file);
     }
-    const auto [it, fresh] = m.file_of.emplace(std::pair{group, seed}, file);
+    const auto [it, fresh] = m.file_of.emplace(std::pair{group, seed}, std::pair{file, content});
     if (!fresh) {
-        m.repeats[{group, it->second, file}].push_back(seed);
+        auto& seen = it->second.second == content ? m.repeats : m.conflicts;
+        seen[{group, it->second.first, file}].push_back(seed);
         return false;
     }
-    if (tag) m.studies[{group, tag->first_seed, tag->last_seed, tag->count}].seeds_of[tag->index].insert(seed);
+    if (st) st->seeds_of[tag->index].insert(seed);
     return true;
 }
 
@@ -70,23 +80,25 @@ void shard_problems(const std::string& group, const SweepMerge::Study& st, const
     for (int i = 1; i <= st.layout.count; ++i) {
         ShardTag t = st.layout;
         t.index = i;
-        const std::vector<std::uint64_t> want = shard_seeds(t);
-        if (want.empty()) continue; // more shards than seeds: this one has none
+        const std::uint64_t want = shard_size(t);
+        if (want == 0) continue; // more shards than seeds: this one has none
         const std::string name = group + ": shard " + std::to_string(i) + "/" + std::to_string(t.count) + " of seeds " +
                                  std::to_string(t.first_seed) + "-" + std::to_string(t.last_seed);
         const auto got = st.seeds_of.find(i);
         if (got == st.seeds_of.end()) {
-            out.push_back(name + " is missing (" + std::to_string(want.size()) + " seeds: " + first_seeds(want) +
+            out.push_back(name + " is missing (" + std::to_string(want) + " seeds: " + first_seeds(absent_seeds(t, {}, 6)) +
                           "): no line of it in " + joined(files));
             continue;
         }
-        std::vector<std::uint64_t> absent;
-        for (const auto s : want)
-            if (!got->second.count(s)) absent.push_back(s);
-        if (absent.empty()) continue;
+        // A line tagged with shard I but another seed (written by hand) is not one of its seeds.
+        const std::uint64_t first = t.first_seed + static_cast<std::uint64_t>(i - 1);
+        const auto have = static_cast<std::uint64_t>(std::count_if(got->second.begin(), got->second.end(), [&](std::uint64_t s) {
+            return s >= first && s <= t.last_seed && (s - first) % static_cast<std::uint64_t>(t.count) == 0;
+        }));
+        if (have >= want) continue;
         const auto& in = st.files_of.at(i);
-        out.push_back(name + " has " + std::to_string(want.size() - absent.size()) + " of its " + std::to_string(want.size()) +
-                      " seeds (in " + joined({in.begin(), in.end()}) + "; missing " + first_seeds(absent) +
+        out.push_back(name + " has " + std::to_string(have) + " of its " + std::to_string(want) + " seeds (in " +
+                      joined({in.begin(), in.end()}) + "; missing " + first_seeds(absent_seeds(t, got->second, 6)) +
                       "): run it again to resume");
     }
 }
@@ -99,6 +111,13 @@ std::vector<std::string> merge_problems(const SweepMerge& m) {
         const std::string where = first == again ? "twice in " + first : "in both " + first + " and " + again;
         out.push_back(group + ": " + std::to_string(seeds.size()) + (seeds.size() == 1 ? " seed " : " seeds ") + where + " (" +
                       first_seeds(seeds) + "): counted once, from " + first);
+    }
+    for (const auto& [key, seeds] : m.conflicts) {
+        const auto& [group, first, again] = key;
+        out.push_back(group + ": " + std::to_string(seeds.size()) + (seeds.size() == 1 ? " seed differs " : " seeds differ ") +
+                      "between " + first + " and " + again + " (" + first_seeds(seeds) +
+                      "): not the same mission (another duration, option or build?), not one study; counted once, from " +
+                      first);
     }
     for (const auto& [key, st] : m.studies) shard_problems(std::get<0>(key), st, m.files, out);
     return out;

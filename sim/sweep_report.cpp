@@ -113,7 +113,9 @@ bool first_of_its_seed(SweepMerge& merge, const SweepGroup& g, const nlohmann::j
         tag = parse_shard_tag(j.value("shard", std::string()), j.value("seeds", std::string()));
         if (!tag) throw bad("'shard' is not I/N with 'seeds' A-B");
     }
-    return note_seed(merge, name_of(g), j["seed"].get<std::uint64_t>(), file, tag);
+    nlohmann::json content = j;
+    for (const char* key : {"wall_s", "shard", "seeds"}) content.erase(key);
+    return note_seed(merge, name_of(g), j["seed"].get<std::uint64_t>(), file, tag, std::hash<std::string>{}(content.dump()));
 }
 } // namespace
 

@@ -90,6 +90,7 @@ Recording recording_from_trace(const std::string& csv_path, Chart& chart) {
         f.state = rec.state_index(c[10]);
         rec.frames.push_back(f);
     }
+    if (rec.frames.empty()) throw std::runtime_error(csv_path + ":2: no tick after the header (an empty trace has nothing to replay)");
     return rec;
 }
 

@@ -290,7 +290,14 @@ TEST(SweepMerge, ASeedInTwoPartsIsCountedOnceAndBothFilesAreNamed) {
     ASSERT_EQ(groups.size(), 1u);
     EXPECT_EQ(groups[0].missions, 3);
     EXPECT_EQ(groups[0].delivered, 18);
-    EXPECT_EQ(merge_problems(m), (std::vector<std::string>{"fixed: 1 seed in both " + a + " and " + b + " (2): counted once, from " + a}));
+    EXPECT_EQ(merge_problems(m), (std::vector<std::string>{"fixed: 1 seed differs between " + a + " and " + b +
+                                                           " (2): not the same mission (another duration, option or build?), "
+                                                           "not one study; counted once, from " + a}));
+    // The same line in two parts is a repeat.
+    { std::ofstream(b) << seed_line(2, 9) << seed_line(3, 0); }
+    SweepMerge same;
+    EXPECT_EQ(read_sweeps({a, b}, &same)[0].missions, 3);
+    EXPECT_EQ(merge_problems(same), (std::vector<std::string>{"fixed: 1 seed in both " + a + " and " + b + " (2): counted once, from " + a}));
     // The same file twice: every seed of it, once.
     SweepMerge twice;
     EXPECT_EQ(read_sweeps({a, a}, &twice)[0].missions, 2);
@@ -324,6 +331,18 @@ TEST(SweepMerge, AMissingOrUnfinishedShardIsNamedWithTheFilesRead) {
     } catch (const std::runtime_error& e) {
         EXPECT_EQ(std::string(e.what()), p2 + ":1: 'shard' is not I/N with 'seeds' A-B");
     }
+    // ... and so is a range no study has (it would be walked seed by seed).
+    { std::ofstream(p2) << seed_line(2, 9, "2/3", "1-18446744073709551615"); }
+    EXPECT_THROW(read_sweeps({p2}), std::runtime_error);
+    // A shard of a million seeds with one line: counted, not listed.
+    { std::ofstream(p2) << seed_line(2, 9, "2/3", "1-3000000"); }
+    SweepMerge big;
+    read_sweeps({p2}, &big);
+    const auto problems = merge_problems(big);
+    ASSERT_EQ(problems.size(), 3u);
+    EXPECT_EQ(problems[0], "fixed: shard 1/3 of seeds 1-3000000 is missing (1000000 seeds: 1, 4, 7, 10, 13, ...): no line of it in " + p2);
+    EXPECT_EQ(problems[1], "fixed: shard 2/3 of seeds 1-3000000 has 1 of its 1000000 seeds (in " + p2 +
+                               "; missing 5, 8, 11, 14, 17, ...): run it again to resume");
     std::remove(p1.c_str());
     std::remove(p2.c_str());
 }

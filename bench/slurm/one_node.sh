@@ -96,20 +96,31 @@ one_node_munged() {
 
 # Daemons an earlier run in this folder left behind (killed before its trap
 # ran): their pid files are here and their command lines name this folder.
-one_node_stop_stale() {
-  local dir=$1 f pid
-  # Its jobs still running first (slurmstepd and the job's processes keep
-  # SLURM_CONF of this folder in their environment; sbatch passes it on).
+# Stops the processes of this folder's jobs (slurmstepd and the job's own keep
+# SLURM_CONF of this folder in their environment; sbatch passes it on) and
+# waits for them. WHOSE names them in the message.
+one_node_stop_jobs() {
+  local dir=$1 whose=$2 f pid pids=()
   for f in /proc/[0-9]*/environ; do
     pid=${f#/proc/}
     pid=${pid%/environ}
     [ "$pid" != $$ ] && [ "$pid" != "$PPID" ] || continue
     tr '\0' '\n' 2>/dev/null <"$f" | grep -qxF "SLURM_CONF=$dir/slurm.conf" || continue
     if grep -q '^slurmstepd' "/proc/$pid/cmdline" 2>/dev/null || tr '\0' '\n' 2>/dev/null <"$f" | grep -q '^SLURM_JOB_ID='; then
-      echo "one_node: stopping PID $pid, a job of an earlier run in $dir" >&2
-      kill "$pid" 2>/dev/null || true
+      echo "one_node: stopping PID $pid, a job of $whose in $dir" >&2
+      kill "$pid" 2>/dev/null && pids+=("$pid")
     fi
   done
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -9 "$pid" 2>/dev/null || true
+  done
+}
+
+one_node_stop_stale() {
+  local dir=$1 f pid
+  # Its jobs still running first.
+  one_node_stop_jobs "$dir" "an earlier run"
   for f in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/munge/munged.pid"; do
     [ -f "$f" ] || continue
     pid=$(cat "$f")
@@ -149,9 +160,16 @@ one_node_start() {
   ONE_NODE_DIR=$dir
 }
 
-# Stops the daemons in the reverse order, each by its PID, and waits for it.
+# Cancels the cluster's jobs (a test that failed or was stopped mid-array
+# leaves them running), stops what is left of them, then the daemons in the
+# reverse order, each by its PID, and waits for it.
 one_node_stop() {
   local i pid
+  if [ -n "${ONE_NODE_DIR:-}" ]; then
+    squeue -h -o %A 2>/dev/null | xargs -r scancel --quiet --full 2>/dev/null || true
+    for _ in $(seq 50); do [ -z "$(squeue -h -o %A 2>/dev/null)" ] && break; sleep 0.1; done
+    one_node_stop_jobs "$ONE_NODE_DIR" "this run"
+  fi
   for ((i = ${#ONE_NODE_PIDS[@]} - 1; i >= 0; i--)); do
     pid=${ONE_NODE_PIDS[i]}
     kill "$pid" 2>/dev/null || continue
@@ -160,4 +178,5 @@ one_node_stop() {
     wait "$pid" 2>/dev/null || true
   done
   ONE_NODE_PIDS=()
+  ONE_NODE_DIR=""
 }

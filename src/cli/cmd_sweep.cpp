@@ -103,7 +103,7 @@ Run add_report(CLI::App& app) {
     cmd->add_option("files", o->files, "JSON-lines files written by forager sweep")->required()->check(CLI::ExistingFile);
     cmd->add_option("--md", o->md, "also write the comparison as a Markdown table to FILE");
     cmd->add_option("--svg", o->svg, "also draw time distributions and failure rates to FILE");
-    cmd->add_flag("--whole", o->whole, "exit 1 unless no seed repeats and every sharded sweep has all its shards and seeds");
+    cmd->add_flag("--whole", o->whole, "exit 1 unless no seed repeats and every sharded sweep has all its shards and seeds (the report and its files are written all the same, as forager check writes its report)");
     cmd->add_option("--goal", o->goal, "also write issue 15's goal table (every rate with its Wilson interval) as Markdown to FILE");
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;

@@ -210,6 +210,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string name = argv[1], exit_home = argv[2];
+    if (exit_home != "backoff-turn" && exit_home != "edge-follow") {
+        std::cerr << "forager_scxml_vs_msm: EXIT-HOME is backoff-turn or edge-follow, not '" << exit_home << "'\n";
+        return 2;
+    }
     const auto msm = make_chart(name, exit_home == "edge-follow" ? ExitMode::EdgeFollow : ExitMode::BackoffTurn);
     QtEngine qt;
     QFile file(QString::fromLocal8Bit(argv[3]));

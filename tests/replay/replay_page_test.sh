@@ -46,6 +46,8 @@ bad() { # NAME EXPECTED-TEXT COMMAND...: the command must fail so
 }
 printf 't,x\n1,2\n' >"$tmp/bad.csv"
 bad "a CSV that is not a trace" "bad.csv:1: not a forager trace" "$forager" replay "$tmp/bad.csv" --html "$tmp/out.html"
+head -n 1 "$tmp/run.csv" >"$tmp/empty.csv"
+bad "a trace with no tick" "empty.csv:2: no tick" "$forager" replay "$tmp/empty.csv" --html "$tmp/out.html"
 printf '{"steps": []}\n' >"$tmp/bad.json"
 bad "JSON that is not a trace" "not a forager trace" "$forager" replay "$tmp/bad.json" --html "$tmp/out.html"
 printf '{"forager_trace": 1, ' >"$tmp/cut.json"

@@ -19,11 +19,15 @@ fail() {
 }
 . "$root/bench/slurm/one_node.sh"
 trap one_node_stop EXIT
-trap 'exit 1' INT TERM # so that the EXIT trap stops the daemons when CTest gives up on the test
-rm -rf "$work/sweep" "$work/falsify" "$work/local"
-mkdir -p "$work/local"
+# An interrupt runs the EXIT trap too. CTest's timeout kills the test's process
+# tree with SIGKILL, which no trap sees: the next run in this folder stops what
+# that one left (one_node_start, one_node_stop_stale).
+trap 'exit 1' INT TERM
 t0=$(date +%s)
 one_node_start "$work/cluster" 2>"$work/start.err" || fail "the one-node Slurm did not start: $(cat "$work/start.err")"
+# After the start: it stops an earlier run's jobs, which could still write here.
+rm -rf "$work/sweep" "$work/falsify" "$work/local"
+mkdir -p "$work/local"
 echo "cluster up in $(($(date +%s) - t0)) s: $(sinfo -h -N -o '%N %t %c CPUs')"
 
 # A sweep line without what its input does not decide (the wall time) or
