@@ -1,6 +1,7 @@
 #pragma once
-// Text inside XML and HTML (SCXML conditions, the replay page's labels): the
-// five characters markup reads as its own.
+// Text inside XML and HTML (SCXML conditions, the replay page's labels), in
+// double-quoted attributes or between tags: the four characters markup reads
+// as its own there (an apostrophe is safe, no attribute is single-quoted).
 #include <string>
 
 namespace forager {
