@@ -1,4 +1,7 @@
-// forager sim: one mission in the Box2D arena, driven by the real controller.
+// forager sim: one mission in the Box2D arena, driven by the real controller;
+// forager replay: a trace (CSV) or a checker counterexample (JSON) as a replay
+// page (sim/ may not include verify/, so the counterexample becomes a
+// recording here).
 #include <cctype>
 #include <fstream>
 #include <iostream>
