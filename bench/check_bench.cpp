@@ -16,6 +16,7 @@
 #include "statecharts/charts.hpp"
 #include "verify/checks.hpp"
 #include "verify/promela.hpp"
+#include "verify/requirements.hpp"
 
 namespace fs = std::filesystem;
 using forager::make_chart;
@@ -45,8 +46,8 @@ int main(int argc, char** argv) {
     const fs::path dir = fs::temp_directory_path() / ("forager_check_bench_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string cd = "cd '" + dir.string() + "' && ";
-    std::printf("%-6s %14s %16s %18s %20s %8s %8s\n", "chart", "check in-proc", "forager check", "SPIN -l pipeline",
-                "SPIN all 11 checks", "ratio-l", "ratio");
+    std::printf("%-6s %14s %16s %18s %20s %18s %8s %8s %8s\n", "chart", "check in-proc", "forager check", "SPIN -l pipeline",
+                "SPIN all 11 checks", "SPIN requirements", "ratio-l", "ratio", "ratio-r");
     for (const char* name : {"paper", "fixed"}) {
         const auto chart = make_chart(name);
         const double inproc = median_ms(21, [&] { (void)forager::verify::check_chart(*chart); });
@@ -64,11 +65,18 @@ int main(int argc, char** argv) {
                                       "inv.rest-at-home", "inv.no-backoff-restart-by-edge"})
                 sh(cd + "spin -D" + forager::verify::promela_switch(check) + " -a model.pml >/dev/null && cc" + safety);
         });
-        std::printf("%-6s %11.2f ms %13.2f ms %15.0f ms %17.0f ms %7.0fx %7.0fx\n", name, inproc, e2e, spin_l, spin_all,
-                    spin_l / e2e, spin_all / e2e);
+        // Every requirement's ltl claim, one pan run each (tests/spin_crosscheck_test.cpp's claims).
+        const double spin_req = median_ms(1, [&] {
+            sh(cd + "spin -DCHECK_REQUIREMENTS -a model.pml >/dev/null && cc" + pan + ">/dev/null 2>&1");
+            for (const auto& r : forager::verify::requirements())
+                sh(cd + "./pan -m1000000 -a -N " + forager::verify::requirement_claim(r.id) + " >/dev/null 2>&1");
+        });
+        std::printf("%-6s %11.2f ms %13.2f ms %15.0f ms %17.0f ms %15.0f ms %7.0fx %7.0fx %7.0fx\n", name, inproc, e2e, spin_l,
+                    spin_all, spin_req, spin_l / e2e, spin_all / e2e, spin_req / e2e);
     }
-    std::printf("ratio-l: SPIN's -l pipeline (one verdict) / forager check end to end (all 11 verdicts); "
-                "ratio: SPIN's pipelines for all 11 verdicts / forager check end to end\n");
+    std::printf("ratio-l: SPIN's -l pipeline (one verdict) / forager check end to end (all 11 verdicts and every requirement); "
+                "ratio: SPIN's pipelines for all 11 verdicts / forager check end to end; "
+                "ratio-r: SPIN's ltl claim of every requirement / forager check end to end\n");
     std::printf("(SPIN -l pipeline: spin -a + cc -DNP + ./pan -l, median of 3; all checks: 8 cc runs, as tests/spin_crosscheck_test.cpp)\n");
     return 0;
 }

@@ -34,6 +34,8 @@ add_executable(forager
   cli/main.cpp
   cli/cmd_chart.cpp
   cli/cmd_check.cpp
+  cli/cmd_mutate.cpp
+  cli/cmd_requirements.cpp
   cli/cmd_sim.cpp
   cli/cmd_sweep.cpp
   cli/cmd_falsify.cpp

@@ -128,7 +128,9 @@ using away_from_hive = no<hive>;
 // Changes 24-26 (issue 23): the far floor sensor and path integration.
 // Change 26: searching in the home zone (where dead reckoning puts the hive
 // within at_home_cm), the robot heads out of it, and grasps nothing there
-// (AwayFromHome): the objects there are delivered ones.
+// (AwayFromHome): the objects there are delivered ones. Change 29: heading out
+// answers the line and the obstacle as wandering does, on the tick, and gives
+// way to the way home when work time is over.
 template <class AvoidEdges, class AvoidObstacle>
 struct ZonedSearch_ : Machine<ZonedSearch_<AvoidEdges, AvoidObstacle>> {
     static constexpr const char* name = "Search";
@@ -138,10 +140,10 @@ struct ZonedSearch_ : Machine<ZonedSearch_<AvoidEdges, AvoidObstacle>> {
         //  source          target         guard
         Go< Wander,         AvoidEdges,    all<R<N::N2>, edge, no<batt_low>> >,
         Go< Wander,         AvoidObstacle, all<R<N::N2>, touch, no<edge>, no<batt_low>> >,
-        Go< Wander,         Outward,       all<at_home, no<edge>, no<touch>, no<batt_low>> >,
-        Go< Outward,        Wander,        all<no<at_home>, no<batt_low>> >,
-        Go< Outward,        AvoidEdges,    all<at_home, edge, no<batt_low>> >,
-        Go< Outward,        AvoidObstacle, all<at_home, touch, no<edge>, no<batt_low>> >,
+        Go< Wander,         Outward,       all<at_home, no<edge>, no<touch>, no<work_over>, no<batt_low>> >,
+        Go< Outward,        Wander,        all<no<at_home>, no<edge>, no<touch>, no<work_over>, no<batt_low>> >,
+        Go< Outward,        AvoidEdges,    all<edge, no<batt_low>> >,
+        Go< Outward,        AvoidObstacle, all<touch, no<edge>, no<batt_low>> >,
         Go< AvoidEdges,     Wander,        all<turn_done, no<batt_low>> >,
         Go< AvoidObstacle,  Wander,        all<turn_done, no<batt_low>> >
     > {};
@@ -157,10 +159,12 @@ using away_from_home = all<no<hive>, no<at_home>>;
 // on the line while the far one follows it means the body is crossing it:
 // turn away again (Align), as on first meeting it; at the hive the release
 // goes first.
+// Change 29: at the hive every row of the way home gives way, so that the
+// release (the rest, the stop) comes on the tick the hive is seen.
 using crossing = all<line_seen, no<hive>>;
-using far_line_seen = all<any<edge, far_edge>, no<in_the_way>>;
-using lost_way = all<run_over, no<edge>, no<far_edge>, no<in_the_way>>;
-using far_blocked = any<bumped, all<run_over, no<edge>, no<far_edge>>>;
+using far_line_seen = all<any<edge, far_edge>, no<in_the_way>, no<hive>>;
+using lost_way = all<run_over, no<edge>, no<far_edge>, no<in_the_way>, no<hive>>;
+using far_blocked = any<bumped, all<run_over, no<edge>, no<far_edge>, no<hive>>>;
 template <class Avoid>
 struct HomingReturn_ : Machine<HomingReturn_<Avoid>> {
     static constexpr const char* name = "Return";

@@ -20,11 +20,23 @@ add_executable(forager_tests
   dot_test.cpp
   mutation_test.cpp
   replay_test.cpp
-  abstract_run_test.cpp)
+  abstract_run_test.cpp
+  requirements_test.cpp)
 target_link_libraries(forager_tests PRIVATE forager_mutants forager_verify forager_charts forager_core GTest::gtest_main forager_warnings)
 target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:forager>")
 add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
+
+# forager mutate: the operators and equivalence everywhere; the whole run on
+# fixed (about 20 s on two cores in a Release build) in Release builds only.
+add_executable(forager_mutate_tests mutate_test.cpp)
+target_link_libraries(forager_mutate_tests PRIVATE forager_verify forager_charts GTest::gtest_main forager_warnings)
+target_compile_definitions(forager_mutate_tests PRIVATE FORAGER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  gtest_discover_tests(forager_mutate_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+else()
+  gtest_discover_tests(forager_mutate_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-MutateFixed.*")
+endif()
 
 # forager's search strategies (--wander ballistic|persistent|levy): the core alone, seconds to build.
 add_executable(forager_wander_tests wander_test.cpp)
@@ -58,6 +70,8 @@ gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 # The command line as a user meets it: exit codes and one-line errors.
 add_test(NAME ev3.build_description COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ev3/build_description_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:forager>)
+add_test(NAME cli.requirements_doc
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/requirements_doc_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}/docs/verification.md)
 add_test(NAME cli.sim_space COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_space_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR})
 # Every output file over an old one, with no write able to succeed (ulimit -f 0).
 add_test(NAME cli.atomic_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/atomic_write_test.sh $<TARGET_FILE:forager>)

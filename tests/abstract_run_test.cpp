@@ -241,7 +241,7 @@ public:
         StateInfo release{"Release", "Release", 0, 1, false, -1, {}, {}, Phase::Release, AdvancedBehavior::ReturnToHive, false, true};
         g_->states = {root, wander, release};
         RowInfo out{0, 0, 1, 2, "", text, text, 0, guard};
-        RowInfo back{0, 1, 2, 1, "", "grip_done", "grip_done", bit(Pred::grip_done), [](Predicates p) { return p[Pred::grip_done]; }};
+        RowInfo back{0, 1, 2, 1, "", "grip_done", "grip_done", bit(Pred::grip_done), +[](Predicates p) { return p[Pred::grip_done]; }};
         g_->rows = {out, back};
     }
     const ChartGraph& graph() const override { return *g_; }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "statecharts/charts.hpp"
+#include "verify/table_chart.hpp"
 
 using namespace forager;
 
@@ -104,7 +105,7 @@ TEST_P(EachChart, RowsComeFromTheTableWithTheirGuards) {
         EXPECT_EQ(g.states[static_cast<std::size_t>(r.source)].parent, r.machine);
         EXPECT_EQ(g.states[static_cast<std::size_t>(r.target)].parent, r.machine);
         EXPECT_FALSE(r.guard.empty());
-        ASSERT_NE(r.eval, nullptr);
+        ASSERT_FALSE(r.eval.empty());
         if (r.machine == 0) {
             EXPECT_EQ(r.position, static_cast<int>(top.size()));
             top.push_back(g.states[static_cast<std::size_t>(r.source)].name + " -> " +
@@ -152,7 +153,9 @@ std::vector<int> key(const ActivePath& a) {
 
 // Every active configuration the Boost.MSM machine reaches, fed every
 // valuation: what it does is what the graph's rows say, the row that fires is
-// the one tried_rows' priority picks, and every row is done.
+// the one tried_rows' priority picks, every row is done, and the table
+// interpreter `forager mutate` runs its mutants on (verify/table_chart.hpp)
+// fires the same row into the same configuration.
 TEST_P(EachChart, TheMachineDoesWhatTheGraphRowsSay) {
     for (const ExitMode exit : {ExitMode::BackoffTurn, ExitMode::EdgeFollow}) {
         const auto initial = make_chart(GetParam(), exit);
@@ -164,6 +167,7 @@ TEST_P(EachChart, TheMachineDoesWhatTheGraphRowsSay) {
         todo.push_back(initial->clone());
         std::set<int> fired;
         auto probe = initial->clone();
+        verify::TableChart table(std::make_shared<const ChartGraph>(g));
         int mismatches = 0;
         while (!todo.empty() && mismatches < 10) {
             const std::unique_ptr<Chart> at = std::move(todo.back());
@@ -174,6 +178,14 @@ TEST_P(EachChart, TheMachineDoesWhatTheGraphRowsSay) {
                 probe->copy_from(*at);
                 const int row = probe->step(v);
                 const ActivePath after = probe->active();
+                table.set_active(before);
+                const int table_row = table.step(v);
+                if (table_row != row || !(table.active() == after)) {
+                    ++mismatches;
+                    ADD_FAILURE() << at->active_path() << " under " << to_string(v) << ": the table interpreter fired row "
+                                  << table_row << " into " << table.active_path() << ", the machine row " << row << " into "
+                                  << probe->active_path();
+                }
                 const std::vector<int> enabled = enabled_rows(g, before, v);
                 const std::string where = at->active_path() + " under " + to_string(v);
                 if (row < 0) {

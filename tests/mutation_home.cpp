@@ -11,7 +11,7 @@ std::vector<Mutant> home_mutants() {
         mutant<ReopenHolding>("reopen-holding", {"inv.release-at-hive"}),
         mutant<NightRestsAway>("night-rests-away", {"inv.rest-at-home"}),
         mutant<LostWhilePressed>("lost-while-pressed", {"conflict"}),
-        mutant<AlignBackToHoming>("align-back-to-homing", {"unreachable", "live.grasp-released"}),
+        mutant<AlignBackToHoming>("align-back-to-homing", {"unreachable"}),
     };
 }
 

@@ -203,8 +203,9 @@ using LostWhilePressed = ReturnWith<
     Go< Homing,     Straight,   lost_way >,
     Go< Homing,     Straight,   all<run_over, no<edge>, no<far_edge>> >>;
 // A target swapped: the turn onto the line goes back to homing instead of
-// following it; FarFollow is never entered (unreachable), and homing and
-// aligning can take turns for good without a fair chance at the hive.
+// following it; FarFollow is never entered (unreachable). Before change 29
+// homing and aligning could also take turns for good without a fair chance at
+// the hive (live.grasp-released); now homing answers the hive first.
 using AlignBackToHoming = ReturnWith<
     Go< Align,      FarFollow,  turn_done >,
     Go< Align,      Homing,     turn_done >>;

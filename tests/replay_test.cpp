@@ -33,6 +33,8 @@ TEST_P(Replay, EveryTraceTheCommandWritesReplays) {
     std::size_t with_trace = 0;
     for (const auto& c : report.checks)
         for (const auto& f : c.findings) with_trace += f.trace.steps.empty() ? 0 : 1;
+    for (const auto& q : report.requirements) // a requirement's findings are traces too
+        for (const auto& f : q.check.findings) with_trace += f.trace.steps.empty() ? 0 : 1;
 
     std::size_t replayed = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {

@@ -154,9 +154,33 @@ bool spin_holds(Spin& spin, const verify::CheckResult& c, std::string& why) {
     return p.errors == 0 && spins.rows.empty() && spins.states.empty();
 }
 
-// SPIN's verdicts on every check of `chart`, each compared with forager's.
-// Returns the names of the checks SPIN finds violated, in report order.
-std::vector<std::string> spin_agrees(const std::string& label, std::unique_ptr<Chart> chart) {
+// SPIN's verdict on each requirement that applies, against forager's: from
+// one `pan -c0` run of the model with every requirement asserted (the
+// assertions it names violated), and with `claims` from each requirement's
+// own ltl claim too (a pan run each).
+void requirements_agree(Spin& spin, const verify::Report& report, const std::string& label, bool claims) {
+    const Pan all = spin.run("-DCHECK_REQUIREMENTS -DCHECK_REQUIREMENT_ASSERTS", "-DNOCLAIM", "-c0");
+    EXPECT_TRUE(all.complete) << all.output;
+    for (const auto& q : report.requirements) {
+        if (q.not_applicable) continue;
+        const bool asserted = all.output.find("assertion violated  !(" + verify::requirement_flag(q.req->id) + ")") == std::string::npos;
+        EXPECT_EQ(asserted, q.check.holds()) << label << " " << q.req->id << ": forager says " << (q.check.holds() ? "holds" : "violated")
+                                             << ", SPIN's assertion " << (asserted ? "holds" : "fails");
+        if (!claims) continue;
+        const Pan p = spin.run("-DCHECK_REQUIREMENTS", "", "-a -N " + verify::requirement_claim(q.req->id));
+        EXPECT_GE(p.errors, 0) << p.output;
+        EXPECT_TRUE(p.complete) << p.output;
+        EXPECT_EQ(p.errors == 0, q.check.holds()) << label << " " << q.req->id << ": forager says "
+                                                  << (q.check.holds() ? "holds" : "violated") << ", SPIN's ltl claim says "
+                                                  << (p.errors == 0 ? "holds" : "violated") << "\n" << p.output;
+    }
+}
+
+// SPIN's verdicts on every check and every requirement of `chart`, each
+// compared with forager's (`claims`: each requirement's ltl claim as well as
+// the assertions). Returns the names of the checks SPIN finds violated, in
+// report order.
+std::vector<std::string> spin_agrees(const std::string& label, std::unique_ptr<Chart> chart, bool claims) {
     Spin spin(label, std::move(chart));
     const verify::Report report = verify::check_chart(spin.chart());
     EXPECT_EQ(report.checks.size(), 11u);
@@ -169,6 +193,7 @@ std::vector<std::string> spin_agrees(const std::string& label, std::unique_ptr<C
                                         << (spin_says ? "holds" : "violated") << "\n" << why;
         if (!spin_says) violated.push_back(c.name);
     }
+    requirements_agree(spin, report, label, claims);
     return violated;
 }
 
@@ -195,8 +220,10 @@ INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed",
 TEST_P(SpinAgrees, OnEveryCheck) {
     const std::string& chart = GetParam();
     const auto colon = chart.find(':');
+    // The ltl claims one by one on the default exit (a pan run each); the one-run assertions everywhere.
     const auto violated = spin_agrees(chart, make_chart(chart.substr(0, colon),
-                                                        colon == std::string::npos ? ExitMode::BackoffTurn : ExitMode::EdgeFollow));
+                                                        colon == std::string::npos ? ExitMode::BackoffTurn : ExitMode::EdgeFollow),
+                                      colon == std::string::npos);
     // The paper chart must give SPIN something to find, the fixed one nothing.
     if (chart.rfind("paper", 0) == 0) EXPECT_GE(violated.size(), 5u);
     else EXPECT_TRUE(violated.empty()) << ::testing::PrintToString(violated);
@@ -209,10 +236,12 @@ INSTANTIATE_TEST_SUITE_P(Variants, SpinAgreesOnVariant, ::testing::ValuesIn(brok
 
 TEST_P(SpinAgreesOnVariant, OnEveryCheck) {
     const mutation::Mutant& m = mutation::mutant_named(GetParam());
-    EXPECT_EQ(spin_agrees(m.name, m.make()), m.breaks);
+    EXPECT_EQ(spin_agrees(m.name, m.make(), false), m.breaks);
 }
 
 TEST(Promela, SwitchNamesFollowTheChecks) {
     EXPECT_EQ(verify::promela_switch("inv.rest-at-home"), "CHECK_INV_REST_AT_HOME");
     EXPECT_EQ(verify::promela_switch("conflict"), "CHECK_CONFLICT");
+    EXPECT_EQ(verify::requirement_claim("search.avoid-edge"), "req_search_avoid_edge");
+    EXPECT_EQ(verify::requirement_flag("search.avoid-edge"), "rq_search_avoid_edge");
 }

@@ -116,9 +116,34 @@ CheckResult deadlock(const Ctx& c) {
     return r;
 }
 
-// Strongly connected components of the nodes over the edges `keep` accepts.
-// Returns the component of each node (-1: not in any cycle's component).
-std::vector<int> components(const Graph& g, const EdgeFilter& keep, std::vector<std::vector<int>>& out) {
+// A subgraph: the out-edges of node v are edges[begin[v], end[v]) (edge
+// indices into the graph, in the graph's order).
+struct Subgraph {
+    std::vector<std::uint32_t> begin, end, edges;
+};
+
+// The subgraph of the edges in `kept` (ascending edge indices).
+Subgraph subgraph(const Graph& g, std::vector<std::uint32_t> kept) {
+    Subgraph s{std::vector<std::uint32_t>(g.nodes.size(), 0), std::vector<std::uint32_t>(g.nodes.size(), 0), std::move(kept)};
+    for (std::uint32_t i = 0; i < s.edges.size();) {
+        const auto v = static_cast<std::size_t>(g.edges[s.edges[i]].from);
+        s.begin[v] = i;
+        while (i < s.edges.size() && static_cast<std::size_t>(g.edges[s.edges[i]].from) == v) ++i;
+        s.end[v] = i;
+    }
+    return s;
+}
+
+Subgraph subgraph(const Graph& g, const EdgeFilter& keep) {
+    std::vector<std::uint32_t> kept;
+    for (std::uint32_t ei = 0; ei < g.edges.size(); ++ei)
+        if (keep(g.edges[ei])) kept.push_back(ei);
+    return subgraph(g, std::move(kept));
+}
+
+// Strongly connected components of the nodes over the subgraph's edges
+// (Tarjan's, iterative). Returns the component of each node.
+std::vector<int> components(const Graph& g, const Subgraph& sub, std::vector<std::vector<int>>& out) {
     const int n = static_cast<int>(g.nodes.size());
     std::vector<int> index(static_cast<std::size_t>(n), -1), low(static_cast<std::size_t>(n), 0),
         comp(static_cast<std::size_t>(n), -1);
@@ -128,22 +153,21 @@ std::vector<int> components(const Graph& g, const EdgeFilter& keep, std::vector<
     struct Frame { int v; std::uint32_t next; };
     for (int root = 0; root < n; ++root) {
         if (index[static_cast<std::size_t>(root)] >= 0) continue;
-        std::vector<Frame> frames{{root, g.nodes[static_cast<std::size_t>(root)].first_edge}};
+        std::vector<Frame> frames{{root, sub.begin[static_cast<std::size_t>(root)]}};
         index[static_cast<std::size_t>(root)] = low[static_cast<std::size_t>(root)] = counter++;
         stack.push_back(root);
         on_stack[static_cast<std::size_t>(root)] = true;
         while (!frames.empty()) {
             Frame& fr = frames.back();
             const auto vi = static_cast<std::size_t>(fr.v);
-            if (fr.next < g.nodes[vi].end_edge) {
-                const Edge& e = g.edges[fr.next++];
-                if (!keep(e)) continue;
+            if (fr.next < sub.end[vi]) {
+                const Edge& e = g.edges[sub.edges[fr.next++]];
                 const auto w = static_cast<std::size_t>(e.to);
                 if (index[w] < 0) {
                     index[w] = low[w] = counter++;
                     stack.push_back(e.to);
                     on_stack[w] = true;
-                    frames.push_back({e.to, g.nodes[w].first_edge});
+                    frames.push_back({e.to, sub.begin[w]});
                 } else if (on_stack[w]) {
                     low[vi] = std::min(low[vi], index[w]);
                 }
@@ -256,22 +280,30 @@ CheckResult livelock(const Ctx& c) {
     std::map<std::set<int>, std::size_t> reported; // trapped leaves -> finding
     std::vector<std::vector<std::uint16_t>> worlds_of; // per finding: the frozen worlds that trap it
     const std::vector<std::uint16_t> worlds = frozen_worlds(sensors);
+    // The edges a trap can use, by the world they fire in: one pass, not one per world.
+    std::map<std::uint16_t, std::vector<std::uint32_t>> by_world;
+    for (std::uint32_t ei = 0; ei < c.g.edges.size(); ++ei) {
+        const Edge& e = c.g.edges[ei];
+        if (e.row >= 0 && !c.f.progress[static_cast<std::size_t>(e.row)] && !e.v[Pred::batt_low] && !e.v[Pred::work_over])
+            by_world[static_cast<std::uint16_t>(e.v.bits & sensors)].push_back(ei);
+    }
     for (std::uint16_t world : worlds) {
         const EdgeFilter keep = [&](const Edge& e) {
             return e.row >= 0 && !c.f.progress[static_cast<std::size_t>(e.row)] && (e.v.bits & sensors) == world &&
                    !e.v[Pred::batt_low] && !e.v[Pred::work_over];
         };
+        const auto bucket = by_world.find(world);
+        if (bucket == by_world.end()) continue; // no edge fires in this world: no cycle
         std::vector<std::vector<int>> comps;
-        const auto comp = components(c.g, keep, comps);
+        const Subgraph sub = subgraph(c.g, bucket->second);
+        const auto comp = components(c.g, sub, comps);
         for (std::size_t id = 0; id < comps.size(); ++id) {
             const auto& members = comps[id];
             int inner = -1; // an edge inside the component: it has a cycle
-            for (int m : members) {
-                const Node& n = c.node(m);
-                for (std::uint32_t ei = n.first_edge; ei < n.end_edge && inner < 0; ++ei)
-                    if (keep(c.g.edges[ei]) && comp[static_cast<std::size_t>(c.g.edges[ei].to)] == static_cast<int>(id))
-                        inner = static_cast<int>(ei);
-            }
+            for (int m : members)
+                for (std::uint32_t i = sub.begin[static_cast<std::size_t>(m)]; i < sub.end[static_cast<std::size_t>(m)] && inner < 0; ++i)
+                    if (comp[static_cast<std::size_t>(c.g.edges[sub.edges[i]].to)] == static_cast<int>(id))
+                        inner = static_cast<int>(sub.edges[i]);
             if (inner < 0) continue;
             std::set<int> leaves;
             for (int m : members) leaves.insert(c.node(m).leaf);
@@ -342,7 +374,7 @@ CheckResult liveness(const Ctx& c, const char* name, const char* title, const st
     };
     auto sees_hive_on_line = [&](const Edge& e) { return finds_hive(c.phase_at(e.from)) && e.v[Pred::hive]; };
     std::vector<std::vector<int>> comps;
-    const auto comp = components(c.g, keep, comps);
+    const auto comp = components(c.g, subgraph(c.g, keep), comps);
     std::set<std::set<int>> reported;
     for (std::size_t id = 0; id < comps.size(); ++id) {
         int fair = -1, passes = -1, hive = -1;
@@ -375,7 +407,8 @@ CheckResult liveness(const Ctx& c, const char* name, const char* title, const st
 } // namespace
 
 bool Report::holds() const {
-    return std::all_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.holds(); });
+    return std::all_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.holds(); }) &&
+           std::all_of(requirements.begin(), requirements.end(), [](const RequirementResult& q) { return q.holds(); });
 }
 
 Report check_chart(const Chart& chart) {
@@ -411,6 +444,7 @@ Report check_chart(const Chart& chart) {
         [&](const Node& n) { return n.env.batt && facts.phase(n.leaf) != Phase::Stopped; },
         [](const Edge&) { return true; }, [&](const Edge& e) { return c.phase_at(e.to) == Phase::Stopped; },
         "the robot never stops at home"));
+    r.requirements = check_requirements(facts, g);
     const auto t2 = clock::now();
     r.explore_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     r.check_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();

@@ -4,22 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "verify/explore.hpp"
-#include "verify/trace.hpp"
+#include "verify/check_result.hpp"
+#include "verify/requirements.hpp"
 
 namespace forager::verify {
 
-struct Finding {
-    std::string summary;
-    Trace trace; // empty for findings that are not about a run (an unreachable row)
-};
-
-struct CheckResult {
-    std::string name;  // "livelock"
-    std::string title; // one line: what it checks
-    std::vector<Finding> findings;
-    bool holds() const { return findings.empty(); }
-};
 
 struct Report {
     std::string chart;
@@ -31,7 +20,8 @@ struct Report {
     double explore_ms = 0;
     double check_ms = 0;
     std::vector<CheckResult> checks;
-    bool holds() const;
+    std::vector<RequirementResult> requirements; // verify/requirements.hpp, in its order
+    bool holds() const; // every check, and every requirement that applies
 };
 
 // Explores `chart` from its initial configuration and runs every check.

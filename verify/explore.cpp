@@ -2,6 +2,7 @@
 
 #include <array>
 #include <deque>
+#include <mutex>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -9,33 +10,34 @@ namespace forager::verify {
 namespace {
 std::uint32_t key(int leaf, const Env& e) { return static_cast<std::uint32_t>(leaf) << 8 | e.bits(); }
 
-// Admissible valuations per (phase, env bits), computed on first use.
+// Admissible valuations per (phase, env bits), computed on first use and
+// shared by every exploration in the process (forager mutate explores
+// thousands of charts under the one environment).
 class Admissible {
 public:
-    const std::vector<Predicates>& get(Phase phase, const Env& e) {
-        auto& slot = cache_[static_cast<std::size_t>(phase)][e.bits()];
-        if (!slot.filled) {
+    static const std::vector<Predicates>& get(Phase phase, const Env& e) {
+        static Admissible cache;
+        Slot& slot = cache.slots_[static_cast<std::size_t>(phase)][e.bits()];
+        std::call_once(slot.filled, [&] {
             for (unsigned b = 0; b < kValuations; ++b) {
                 const Predicates v{static_cast<std::uint16_t>(b)};
                 if (admissible(e, phase, v)) slot.list.push_back(v);
             }
-            slot.filled = true;
-        }
+        });
         return slot.list;
     }
 
 private:
     struct Slot {
-        bool filled = false;
+        std::once_flag filled;
         std::vector<Predicates> list;
     };
-    std::array<std::array<Slot, 64>, 16> cache_{};
+    std::array<std::array<Slot, 64>, 16> slots_{};
 };
 } // namespace
 
 Graph explore(const Chart& initial, const ChartFacts& facts) {
     Graph g;
-    Admissible valuations;
     std::unordered_map<std::uint32_t, int> index;
     std::unordered_set<int> leaves;
 
@@ -51,7 +53,7 @@ Graph explore(const Chart& initial, const ChartFacts& facts) {
         leaves.insert(node.leaf);
         const Phase before = facts.phase(node.leaf);
         g.nodes[at].first_edge = static_cast<std::uint32_t>(g.edges.size());
-        for (Predicates v : valuations.get(before, node.env)) {
+        for (Predicates v : Admissible::get(before, node.env)) {
             scratch->copy_from(*g.charts[at]);
             const int row = scratch->step(v);
             const int leaf = scratch->active().leaf();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "verify/invariants.hpp"
+#include "verify/requirements.hpp"
 #include "verify/model.hpp"
 
 namespace forager::verify {
@@ -58,6 +59,7 @@ struct Writer {
     // the claims
     void conflict_asserts();
     void invariant_asserts();
+    void requirement_flags();
     void ltl_claims();
 };
 
@@ -85,7 +87,10 @@ void Writer::declarations() {
         if (g.states[c].composite) o << "byte " << m(static_cast<int>(c)) << ";\n";
     o << "byte leaf, before;\nshort fired;\n"
       << "/* what the last tick did, for the ltl formulas */\n"
-      << "bool s_fair, s_time, s_hive_line, homing, dl_hold, l1_hold, l2_hold, fair_tick;\nbyte fc;\n\n";
+      << "bool s_fair, s_time, s_hive_line, homing, dl_hold, l1_hold, l2_hold, fair_tick;\nbyte fc;\n"
+      << "#ifdef CHECK_REQUIREMENTS\n/* per requirement: the last tick broke it (verify/requirements.cpp) */\nbool";
+    for (std::size_t k = 0; k < requirements().size(); ++k) o << (k ? ", " : " ") << requirement_flag(requirements()[k].id);
+    o << ";\n#endif\n\n";
 }
 
 // --- macros: the named guards, then sets of leaves (by phase, ways home, timer) and of rows (progress) ---
@@ -257,6 +262,7 @@ void Writer::robot() {
     remember();
     tick_facts();
     invariant_asserts();
+    requirement_flags();
     freeze();
     forget();
     o << "\n  };\n"
@@ -319,10 +325,40 @@ void Writer::invariant_asserts() {
         o << "#ifdef " << promela_switch(inv.name) << "\n    assert(!(" << inv.promela << "));\n#endif\n";
 }
 
+// A requirement on one tick: the leaf before in its scope, the inputs
+// satisfying its condition, the leaf after outside its response.
+void Writer::requirement_flags() {
+    o << "#ifdef CHECK_REQUIREMENTS\n";
+    for (const Requirement& r : requirements()) {
+        const BoolExpr scope = parse_bool_expr(r.scope), response = parse_bool_expr(r.response);
+        const std::string in_scope = set_macro(g, [&](const StateInfo& s) { return in_set(scope, g, g.find_state(s.path)); });
+        const std::string answers =
+            remains(r) ? "" : set_macro(g, [&](const StateInfo& s) { return in_set(response, g, g.find_state(s.path)); });
+        auto with = [](std::string set, const char* var) { return std::regex_replace(set, std::regex("\\bx\\b"), var); };
+        // A state atom of the condition is read on the leaf before the tick.
+        const std::string condition = print(parse_bool_expr(r.condition), [&](const std::string& atom) {
+            if (is_predicate(atom)) return atom;
+            BoolExpr a;
+            a.op = BoolExpr::Op::atom;
+            a.atom = atom;
+            return with(set_macro(g, [&](const StateInfo& s) { return in_set(a, g, g.find_state(s.path)); }), "before");
+        });
+        const std::string stays = remains(r) ? "(leaf == before)" : with(answers, "leaf");
+        o << "    " << requirement_flag(r.id) << " = " << with(in_scope, "before") << " && (" << condition << ") && !" << stays
+          << ";\n";
+    }
+    o << "#ifdef CHECK_REQUIREMENT_ASSERTS\n";
+    for (const Requirement& r : requirements()) o << "    assert(!" << requirement_flag(r.id) << ");\n";
+    o << "#endif\n#endif\n";
+}
+
 void Writer::ltl_claims() {
     o << "ltl deadlock { ! <>[] dl_hold }\n"
       << "ltl live_grasp { []<> fair_tick -> ! <>[] l1_hold }\n"
-      << "ltl live_battery { []<> fair_tick -> ! <>[] l2_hold }\n";
+      << "ltl live_battery { []<> fair_tick -> ! <>[] l2_hold }\n"
+      << "#ifdef CHECK_REQUIREMENTS\n";
+    for (const Requirement& r : requirements()) o << "ltl " << requirement_claim(r.id) << " { [] !" << requirement_flag(r.id) << " }\n";
+    o << "#endif\n";
 }
 
 } // namespace
@@ -332,6 +368,17 @@ std::string promela_switch(const std::string& check_name) {
     for (char ch : check_name) s += ch == '.' || ch == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     return s;
 }
+
+namespace {
+std::string identifier(const char* prefix, const std::string& id) {
+    std::string s = prefix;
+    for (char ch : id) s += ch == '.' || ch == '-' ? '_' : ch;
+    return s;
+}
+} // namespace
+
+std::string requirement_claim(const std::string& id) { return identifier("req_", id); }
+std::string requirement_flag(const std::string& id) { return identifier("rq_", id); }
 
 std::string to_promela(const ChartGraph& g) {
     Writer w{g, {}};

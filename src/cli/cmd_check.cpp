@@ -44,12 +44,16 @@ Run add_check(CLI::App& app) {
             std::error_code ec;
             std::filesystem::create_directories(o->trace_dir, ec);
             if (ec) throw std::runtime_error("cannot create '" + o->trace_dir + "': " + ec.message());
+            std::vector<const verify::CheckResult*> all;
+            for (const auto& c : report.checks) all.push_back(&c);
+            for (const auto& q : report.requirements) all.push_back(&q.check);
             // Traces of an earlier run would read as findings of this one.
-            for (const auto& c : report.checks)
-                for (int i = 1; fs::remove(fs::path(o->trace_dir) / (c.name + "-" + std::to_string(i) + ".json"), ec); ++i) {
+            for (const auto* c : all)
+                for (int i = 1; fs::remove(fs::path(o->trace_dir) / (c->name + "-" + std::to_string(i) + ".json"), ec); ++i) {
                 }
-            for (const auto& c : report.checks)
-                for (std::size_t i = 0; i < c.findings.size(); ++i) {
+            for (const auto* cp : all)
+                for (std::size_t i = 0; i < cp->findings.size(); ++i) {
+                    const auto& c = *cp;
                     const auto& f = c.findings[i];
                     if (f.trace.steps.empty()) continue;
                     const auto file = std::filesystem::path(o->trace_dir) / (c.name + "-" + std::to_string(i + 1) + ".json");

@@ -42,6 +42,8 @@ Run add_dot(CLI::App& app);
 Run add_summary(CLI::App& app);
 Run add_export(CLI::App& app);
 Run add_check(CLI::App& app);
+Run add_mutate(CLI::App& app);
+Run add_requirements(CLI::App& app);
 Run add_sim(CLI::App& app);
 Run add_sweep(CLI::App& app);
 Run add_replay(CLI::App& app);

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
         forager::cli::add_summary(app),
         forager::cli::add_export(app),
         forager::cli::add_check(app),
+        forager::cli::add_mutate(app),
+        forager::cli::add_requirements(app),
         forager::cli::add_sim(app),
         forager::cli::add_sweep(app),
         forager::cli::add_replay(app),

@@ -32,6 +32,22 @@ struct StateInfo {
     bool delivers = false;                    // leaf: the release at the hive (not a gripper opened elsewhere)
 };
 
+// A row's guard as a function of one valuation: the compiled expression's
+// eval, or a table of its value at every valuation (the edited rows of
+// `forager mutate`, verify/mutate.hpp).
+class GuardFn {
+public:
+    GuardFn() = default;
+    GuardFn(bool (*fn)(Predicates)) : fn_(fn) {} // NOLINT(google-explicit-constructor): a compiled guard is a GuardFn
+    explicit GuardFn(std::shared_ptr<const std::vector<bool>> table) : table_(std::move(table)) {}
+    bool operator()(Predicates v) const { return fn_ != nullptr ? fn_(v) : (*table_)[v.bits]; }
+    bool empty() const { return fn_ == nullptr && table_ == nullptr; }
+
+private:
+    bool (*fn_)(Predicates) = nullptr;
+    std::shared_ptr<const std::vector<bool>> table_; // [valuation bits]
+};
+
 struct RowInfo {
     int machine = 0;             // the composite whose table holds the row (0 = root)
     int position = 0;            // row number within that table
@@ -41,7 +57,7 @@ struct RowInfo {
     std::string guard;           // as written in the table, e.g. "N3 && obj"
     std::string guard_expanded;  // every name replaced by its definition
     std::uint16_t support = 0;   // predicates the guard reads
-    bool (*eval)(Predicates) = nullptr;
+    GuardFn eval;
 };
 
 struct NamedInfo {

@@ -38,7 +38,7 @@ ls "$tmp" | grep -q '\.tmp$' && fail "temporary file left behind"
 # --trace-dir write their files; dot --highlight colours a trace.
 "$forager" check --chart fixed >"$tmp/fixed.txt"; rc=$?
 [ "$rc" -eq 0 ] || fail "check --chart fixed exited $rc, want 0"
-grep -q "verdict: all checks hold" "$tmp/fixed.txt" || fail "check fixed: no verdict"
+grep -q "verdict: all checks and requirements hold" "$tmp/fixed.txt" || fail "check fixed: no verdict"
 "$forager" check --chart paper --json "$tmp/p.json" --trace-dir "$tmp/traces" >"$tmp/paper.txt"; rc=$?
 [ "$rc" -eq 1 ] || fail "check --chart paper exited $rc, want 1"
 "$forager" check --chart paper --promela "$tmp/p.pml" >/dev/null; rc=$?
@@ -56,6 +56,23 @@ usage dot --chart fixed --highlight "$trace"
 grep -q "not 'fixed'" "$tmp/err" || fail "trace of another chart: $(cat "$tmp/err")"
 usage dot --chart paper --highlight "$tmp/missing.json"
 usage check --chart paper --trace-dir /proc/forbidden
+# A violated requirement is a counterexample like a check's: drawn and replayed.
+req=$(ls "$tmp/traces"/release.at-hive-*.json | head -n 1)
+[ -f "$req" ] || fail "check --trace-dir wrote no requirement trace"
+"$forager" dot --chart paper --highlight "$req" | grep -q 'color=red' || fail "dot --highlight of a requirement's trace"
+"$forager" replay "$req" --html "$tmp/req.html" >/dev/null || fail "replay of a requirement's trace"
+grep -q '"requirements"' "$tmp/p.json" || fail "check --json lists no requirements"
+grep -q 'release.at-hive.*VIOLATED' "$tmp/paper.txt" || fail "check paper: release.at-hive not reported violated"
+# requirements and mutate
+"$forager" requirements --charts fixed >"$tmp/req.md" || fail "requirements"
+grep -q '^| `search.avoid-edge` .*| holds |$' "$tmp/req.md" || fail "requirements: no verdict for search.avoid-edge on fixed"
+usage requirements --charts nope
+usage mutate --chart fixed --operators delete-rows
+grep -q "delete-rows" "$tmp/err" || fail "unknown operator not named: $(cat "$tmp/err")"
+usage mutate --chart fixed --jobs 0
+"$forager" mutate --chart paper --operators swap-rows --json "$tmp/m.json" >"$tmp/m.txt" 2>/dev/null || fail "mutate"
+grep -q '^  swap-rows *17 ' "$tmp/m.txt" || fail "mutate: paper's swap-rows mutants not counted: $(cat "$tmp/m.txt")"
+grep -q '"fate": "killed"' "$tmp/m.json" || fail "mutate --json"
 # sim: an unwritable trace leaves nothing.
 usage sim --duration 5 --trace "$tmp/no/such/t.csv"
 "$forager" sim --chart paper --seed 2 --duration 5 --trace "$tmp/t.csv" --json "$tmp/s.json" >"$tmp/sim.txt" || fail "sim"
