@@ -46,11 +46,15 @@ int main(int argc, char** argv) {
     const fs::path dir = fs::temp_directory_path() / ("forager_check_bench_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string cd = "cd '" + dir.string() + "' && ";
-    std::printf("%-6s %14s %16s %18s %20s %18s %8s %8s %8s\n", "chart", "check in-proc", "forager check", "SPIN -l pipeline",
-                "SPIN all 11 checks", "SPIN requirements", "ratio-l", "ratio", "ratio-r");
+    std::printf("%-6s %14s %14s %16s %18s %20s %18s %8s %8s %8s\n", "chart", "check in-proc", "requirements", "forager check",
+                "SPIN -l pipeline", "SPIN all 11 checks", "SPIN requirements", "ratio-l", "ratio", "ratio-r");
     for (const char* name : {"paper", "fixed"}) {
         const auto chart = make_chart(name);
         const double inproc = median_ms(21, [&] { (void)forager::verify::check_chart(*chart); });
+        // The requirements alone, on the explored graph (their share of the in-process time).
+        const forager::verify::ChartFacts facts(chart->graph());
+        const forager::verify::Graph graph = forager::verify::explore(*chart, facts);
+        const double reqs = median_ms(21, [&] { (void)forager::verify::check_requirements(facts, graph); });
         const double e2e = median_ms(11, [&] { sh(forager + " check --chart " + name + " >/dev/null || test $? -eq 1"); });
         std::ofstream(dir / "model.pml") << forager::verify::to_promela(chart->graph());
         const std::string pan = " -o pan pan.c >/dev/null 2>&1 && ./pan -m1000000 ";
@@ -71,12 +75,13 @@ int main(int argc, char** argv) {
             for (const auto& r : forager::verify::requirements())
                 sh(cd + "./pan -m1000000 -a -N " + forager::verify::requirement_claim(r.id) + " >/dev/null 2>&1");
         });
-        std::printf("%-6s %11.2f ms %13.2f ms %15.0f ms %17.0f ms %15.0f ms %7.0fx %7.0fx %7.0fx\n", name, inproc, e2e, spin_l,
-                    spin_all, spin_req, spin_l / e2e, spin_all / e2e, spin_req / e2e);
+        std::printf("%-6s %11.2f ms %11.2f ms %13.2f ms %15.0f ms %17.0f ms %15.0f ms %7.0fx %7.0fx %7.0fx\n", name, inproc, reqs, e2e,
+                    spin_l, spin_all, spin_req, spin_l / e2e, spin_all / e2e, spin_req / e2e);
     }
     std::printf("ratio-l: SPIN's -l pipeline (one verdict) / forager check end to end (all 11 verdicts and every requirement); "
                 "ratio: SPIN's pipelines for all 11 verdicts / forager check end to end; "
                 "ratio-r: SPIN's ltl claim of every requirement / forager check end to end\n");
-    std::printf("(SPIN -l pipeline: spin -a + cc -DNP + ./pan -l, median of 3; all checks: 8 cc runs, as tests/spin_crosscheck_test.cpp)\n");
+    std::printf("(SPIN -l pipeline: spin -a + cc -DNP + ./pan -l, median of 3; all checks: 8 cc runs, as tests/spin_crosscheck_test.cpp; "
+                "requirements: one cc, one ./pan -a -N per requirement; requirements column: forager's check of them alone, in process)\n");
     return 0;
 }

@@ -65,7 +65,13 @@ add_test(NAME falsify.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/falsify/falsify_cl
 # SPIN's verdicts against forager's: runs spin, cc and pan (several seconds).
 add_executable(forager_spin_tests spin_crosscheck_test.cpp)
 target_link_libraries(forager_spin_tests PRIVATE forager_mutants forager_verify forager_charts GTest::gtest_main forager_warnings)
-gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS spin)
+# The broken variants' cross-checks are labelled spin-variants: the sanitizer
+# run leaves them out (CMakePresets.json), as they exercise SPIN more than
+# forager, whose code the shipped charts' cross-checks run under it.
+gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Variants/*" TEST_LIST spin_shipped
+                     PROPERTIES TIMEOUT 600 LABELS spin)
+gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Variants/*" TEST_LIST spin_variants
+                     PROPERTIES TIMEOUT 600 LABELS spin-variants)
 
 # The command line as a user meets it: exit codes and one-line errors.
 add_test(NAME ev3.build_description COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ev3/build_description_test.sh ${PROJECT_SOURCE_DIR})

@@ -155,10 +155,11 @@ const std::vector<std::string>& mutation_operators() {
     return ops;
 }
 
-std::vector<Mutant> mutants_of(const ChartGraph& g) {
+std::vector<Mutant> mutants_of(const ChartGraph& g, const std::vector<std::string>& ops) {
     std::vector<Mutant> out;
     std::string op;
     const Sink add = [&](const std::string& what, const std::function<void(ChartGraph&)>& edit) {
+        if (!ops.empty() && std::find(ops.begin(), ops.end(), op) == ops.end()) return;
         auto m = std::make_shared<ChartGraph>(g);
         edit(*m);
         out.push_back({op, what, std::move(m)});
@@ -243,8 +244,7 @@ MutationRun mutate(const Chart& chart, int jobs, const std::vector<std::string>&
     initial->restart();
     const ChartGraph& g = initial->graph();
     run.chart = g.name;
-    for (auto& m : mutants_of(g))
-        if (ops.empty() || std::find(ops.begin(), ops.end(), m.op) != ops.end()) run.mutants.push_back(std::move(m));
+    run.mutants = mutants_of(g, ops);
     run.results.resize(run.mutants.size());
     const std::set<std::string> broken = violated(check_chart(*initial));
     const ChartFacts facts(g);

@@ -26,8 +26,9 @@ struct Mutant {
     std::shared_ptr<const ChartGraph> graph;
 };
 
-// Every mutant of g, in a fixed order (operators, then rows, then terms).
-std::vector<Mutant> mutants_of(const ChartGraph& g);
+// Every mutant of g by the operators in `ops` (all when empty), in a fixed
+// order (operators, then rows, then terms).
+std::vector<Mutant> mutants_of(const ChartGraph& g, const std::vector<std::string>& ops = {});
 
 enum class Fate { killed, equivalent, survived };
 

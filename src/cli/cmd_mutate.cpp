@@ -26,8 +26,17 @@ const char* fate_name(verify::Fate f) {
 
 struct Tally {
     int all = 0, killed = 0, equivalent = 0;
-    double score() const { return all == equivalent ? 100.0 : 100.0 * killed / (all - equivalent); }
+    bool judged() const { return all > equivalent; } // a score needs a mutant that is not equivalent
+    double score() const { return 100.0 * killed / (all - equivalent); }
 };
+
+// "99.8%", or "-" with nothing to score.
+std::string score_text(const Tally& x) {
+    if (!x.judged()) return "-";
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1) << x.score() << "%";
+    return o.str();
+}
 
 std::map<std::string, Tally> tally(const verify::MutationRun& run) {
     std::map<std::string, Tally> t;
@@ -45,19 +54,18 @@ std::string text(const verify::MutationRun& run) {
     const auto t = tally(run);
     Tally total;
     o << "forager mutate: chart '" << run.chart << "', " << run.mutants.size() << " mutants of its table\n"
-      << "  operator         mutants  killed  equivalent  survived  score\n";
+      << "  operator         mutants  killed  equivalent  survived   score\n";
     for (const auto& op : verify::mutation_operators()) {
         const Tally x = t.count(op) ? t.at(op) : Tally{};
         total.all += x.all;
         total.killed += x.killed;
         total.equivalent += x.equivalent;
         o << "  " << std::left << std::setw(16) << op << std::right << std::setw(8) << x.all << std::setw(8) << x.killed
-          << std::setw(12) << x.equivalent << std::setw(10) << x.all - x.killed - x.equivalent << std::setw(7) << std::fixed
-          << std::setprecision(1) << x.score() << "%\n";
+          << std::setw(12) << x.equivalent << std::setw(10) << x.all - x.killed - x.equivalent << std::setw(8) << score_text(x) << "\n";
     }
     o << "  " << std::left << std::setw(16) << "all" << std::right << std::setw(8) << total.all << std::setw(8) << total.killed
-      << std::setw(12) << total.equivalent << std::setw(10) << total.all - total.killed - total.equivalent << std::setw(7)
-      << total.score() << "%\n";
+      << std::setw(12) << total.equivalent << std::setw(10) << total.all - total.killed - total.equivalent << std::setw(8)
+      << score_text(total) << "\n";
     o << "survivors (not killed, and not equivalent):\n";
     int survivors = 0;
     for (std::size_t i = 0; i < run.mutants.size(); ++i)
@@ -72,7 +80,8 @@ std::string text(const verify::MutationRun& run) {
 nlohmann::json json(const verify::MutationRun& run) {
     nlohmann::json ops = nlohmann::json::object();
     for (const auto& [op, x] : tally(run))
-        ops[op] = {{"mutants", x.all}, {"killed", x.killed}, {"equivalent", x.equivalent}, {"score", x.score()}};
+        ops[op] = {{"mutants", x.all}, {"killed", x.killed}, {"equivalent", x.equivalent},
+                   {"score", x.judged() ? nlohmann::json(x.score()) : nlohmann::json(nullptr)}};
     nlohmann::json ms = nlohmann::json::array();
     for (std::size_t i = 0; i < run.mutants.size(); ++i)
         ms.push_back({{"op", run.mutants[i].op},
