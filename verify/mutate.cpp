@@ -136,7 +136,7 @@ bool co_enabled(const RowInfo& a, const RowInfo& b) {
 
 using Sink = std::function<void(const std::string& what, const std::function<void(ChartGraph&)>& edit)>;
 
-void guard_mutants(const ChartGraph& g, const std::string& op, std::vector<Edit> (*edits)(const BoolExpr&), const Sink& add) {
+void guard_mutants(const ChartGraph& g, std::vector<Edit> (*edits)(const BoolExpr&), const Sink& add) {
     for (std::size_t r = 0; r < g.rows.size(); ++r) {
         const BoolExpr guard = parse_bool_expr(g.rows[r].guard_expanded);
         for (Edit& e : edits(guard)) {
@@ -145,7 +145,6 @@ void guard_mutants(const ChartGraph& g, const std::string& op, std::vector<Edit>
                 [r, edited](ChartGraph& m) { set_guard(m, static_cast<int>(r), *edited); });
         }
     }
-    (void)op;
 }
 
 } // namespace
@@ -168,11 +167,11 @@ std::vector<Mutant> mutants_of(const ChartGraph& g, const std::vector<std::strin
     for (std::size_t r = 0; r < g.rows.size(); ++r)
         add(row_name(g, static_cast<int>(r)) + ": deleted", [r](ChartGraph& m) { delete_row(m, static_cast<int>(r)); });
     op = "drop-conjunct";
-    guard_mutants(g, op, drops, add);
+    guard_mutants(g, drops, add);
     op = "negate-literal";
-    guard_mutants(g, op, negations, add);
+    guard_mutants(g, negations, add);
     op = "add-conjunct";
-    guard_mutants(g, op, additions, add);
+    guard_mutants(g, additions, add);
     op = "retarget";
     for (std::size_t r = 0; r < g.rows.size(); ++r)
         for (int sibling : g.states[static_cast<std::size_t>(g.rows[r].machine)].children) {

@@ -338,10 +338,7 @@ void Writer::requirement_flags() {
         // A state atom of the condition is read on the leaf before the tick.
         const std::string condition = print(parse_bool_expr(r.condition), [&](const std::string& atom) {
             if (is_predicate(atom)) return atom;
-            BoolExpr a;
-            a.op = BoolExpr::Op::atom;
-            a.atom = atom;
-            return with(set_macro(g, [&](const StateInfo& s) { return in_set(a, g, g.find_state(s.path)); }), "before");
+            return with(set_macro(g, [&](const StateInfo& s) { return state_atom_holds(atom, g, g.find_state(s.path)); }), "before");
         });
         const std::string stays = remains(r) ? "(leaf == before)" : with(answers, "leaf");
         o << "    " << requirement_flag(r.id) << " = " << with(in_scope, "before") << " && (" << condition << ") && !" << stays

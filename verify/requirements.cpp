@@ -321,14 +321,16 @@ const char* not_applicable(const Requirement& r, const std::string& chart) {
     return nullptr;
 }
 
-bool in_set(const BoolExpr& set, const ChartGraph& g, int s) {
+bool state_atom_holds(const std::string& atom, const ChartGraph& g, int s) {
     const StateInfo& st = g.states[static_cast<std::size_t>(s)];
-    return eval(set, [&](const std::string& atom) {
-        if (atom[0] != '@') return path_in(st.path, atom);
-        for (Phase p : kAllPhases)
-            if (atom.compare(1, std::string::npos, phase_name(p)) == 0) return st.phase == p && !st.composite;
-        throw std::invalid_argument("unknown phase '" + atom.substr(1) + "' in a state set");
-    });
+    if (atom[0] != '@') return path_in(st.path, atom);
+    for (Phase p : kAllPhases)
+        if (atom.compare(1, std::string::npos, phase_name(p)) == 0) return st.phase == p && !st.composite;
+    throw std::invalid_argument("unknown phase '" + atom.substr(1) + "' in a state set");
+}
+
+bool in_set(const BoolExpr& set, const ChartGraph& g, int s) {
+    return eval(set, [&](const std::string& atom) { return state_atom_holds(atom, g, s); });
 }
 
 bool is_predicate(const std::string& atom) {
@@ -341,7 +343,7 @@ BoolExpr bound(const BoolExpr& e, const ChartGraph& g, int leaf) {
     if (e.op == BoolExpr::Op::atom && !is_predicate(e.atom)) {
         BoolExpr c;
         c.op = BoolExpr::Op::constant;
-        c.value = in_set(e, g, leaf);
+        c.value = state_atom_holds(e.atom, g, leaf);
         return c;
     }
     BoolExpr out = e;
@@ -351,12 +353,8 @@ BoolExpr bound(const BoolExpr& e, const ChartGraph& g, int leaf) {
 
 const ValuationSet& upon(const Parsed& p, const ChartGraph& g, int leaf) {
     std::uint32_t key = 0;
-    for (std::size_t i = 0; i < p.state_atoms.size(); ++i) {
-        BoolExpr a;
-        a.op = BoolExpr::Op::atom;
-        a.atom = p.state_atoms[i];
-        key |= static_cast<std::uint32_t>(in_set(a, g, leaf)) << i;
-    }
+    for (std::size_t i = 0; i < p.state_atoms.size(); ++i)
+        key |= static_cast<std::uint32_t>(state_atom_holds(p.state_atoms[i], g, leaf)) << i;
     std::lock_guard<std::mutex> hold(p.lock);
     auto it = p.upon.find(key);
     if (it == p.upon.end()) it = p.upon.emplace(key, ValuationSet(bound(p.condition, g, leaf))).first;

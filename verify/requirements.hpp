@@ -58,6 +58,9 @@ bool remains(const Requirement& r);
 // The reason `r` does not apply to the chart named `chart`, or nullptr.
 const char* not_applicable(const Requirement& r, const std::string& chart);
 
+// Whether one state atom ("Search/AvoidEdges", "@Turn") holds for state s of
+// g. Throws std::invalid_argument on an unknown phase.
+bool state_atom_holds(const std::string& atom, const ChartGraph& g, int s);
 // Whether the state-set expression `set` holds for state s of g. Throws
 // std::invalid_argument on an unknown phase atom.
 bool in_set(const BoolExpr& set, const ChartGraph& g, int s);

@@ -51,13 +51,12 @@ Run add_check(CLI::App& app) {
             for (const auto* c : all)
                 for (int i = 1; fs::remove(fs::path(o->trace_dir) / (c->name + "-" + std::to_string(i) + ".json"), ec); ++i) {
                 }
-            for (const auto* cp : all)
-                for (std::size_t i = 0; i < cp->findings.size(); ++i) {
-                    const auto& c = *cp;
-                    const auto& f = c.findings[i];
+            for (const auto* c : all)
+                for (std::size_t i = 0; i < c->findings.size(); ++i) {
+                    const auto& f = c->findings[i];
                     if (f.trace.steps.empty()) continue;
-                    const auto file = std::filesystem::path(o->trace_dir) / (c.name + "-" + std::to_string(i + 1) + ".json");
-                    write_file_atomic(file.string(), verify::to_json(f.trace, g, c.name, f.summary).dump(2) + "\n");
+                    const auto file = std::filesystem::path(o->trace_dir) / (c->name + "-" + std::to_string(i + 1) + ".json");
+                    write_file_atomic(file.string(), verify::to_json(f.trace, g, c->name, f.summary).dump(2) + "\n");
                 }
         }
         std::cout << verify::format_report(report, g, o->traces);
