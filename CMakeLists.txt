@@ -29,9 +29,11 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(statecharts)
+add_subdirectory(stats)
 add_subdirectory(verify)
 add_subdirectory(sim)
 add_subdirectory(falsify)
+add_subdirectory(smc)
 
 add_subdirectory(bench)
 # forager-ev3 for the brick, cross-built beside the host tools.

@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 
 # Every tool a test runs is here or in a minimal Debian 12 (universal-ctags:
 # style.function_length; file: ev3.package; clang: the fuzz build; iproute2's
-# ss: slurm.cluster's free ports).
+# ss: slurm.cluster's free ports; python3-scipy: smc.scipy_intervals).
 packages=(
   cmake ninja-build g++ git
   libboost-dev libbox2d-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev
@@ -19,6 +19,7 @@ packages=(
   chromium
   qt6-scxml-dev
   slurm-wlm munge iproute2
+  python3-scipy
 )
 # Node.js runs the browser tests (tests/browser); Debian's npm brings it where
 # the machine has none of its own.

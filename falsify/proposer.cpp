@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/arena.hpp"
 
 namespace forager::falsify {
 namespace {
@@ -48,12 +47,27 @@ Point Proposer::corner(std::size_t k) const {
 Point Proposer::gaussian_point() {
     Point p(dims_);
     for (std::size_t i = 0; i < dims_; ++i) {
-        // Box-Muller from the project's generator: the same draws everywhere.
-        const double u1 = std::max(rng_.unit(), 1e-300), u2 = rng_.unit();
-        const double z = std::sqrt(-2 * std::log(u1)) * std::cos(2 * sim::kPi * u2);
-        p[i] = std::clamp(mean_[i] + sd_[i] * z, 0.0, 1.0);
+        // The mean lies in [0, 1] (an average of points there), so at least
+        // about half of the draws land inside: the loop ends quickly.
+        do p[i] = mean_[i] + gaussian(rng_, sd_[i]);
+        while (p[i] < 0 || p[i] > 1);
     }
     return p;
+}
+
+namespace {
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+} // namespace
+
+double Proposer::density(const Point& u) const {
+    if (method_ != Method::Cem || !fitted_) return 1;
+    double d = 1;
+    for (std::size_t i = 0; i < dims_; ++i) {
+        const double z = (u[i] - mean_[i]) / sd_[i];
+        const double mass = normal_cdf((1 - mean_[i]) / sd_[i]) - normal_cdf(-mean_[i] / sd_[i]);
+        d *= std::exp(-0.5 * z * z) / (sd_[i] * std::sqrt(2 * 3.14159265358979323846)) / mass;
+    }
+    return d;
 }
 
 std::vector<Point> Proposer::next(std::size_t room) {
@@ -63,7 +77,7 @@ std::vector<Point> Proposer::next(std::size_t room) {
     while (batch.size() < std::min(want, room)) {
         if (method_ == Method::Corners && proposed_ < corners)
             batch.push_back(corner(proposed_));
-        else if (method_ == Method::Cem && generation_ > 0)
+        else if (method_ == Method::Cem && fitted_)
             batch.push_back(gaussian_point());
         else
             batch.push_back(uniform_point()); // cem's first generation is uniform
@@ -72,9 +86,8 @@ std::vector<Point> Proposer::next(std::size_t room) {
     return batch;
 }
 
-void Proposer::tell(const std::vector<Point>& points, const std::vector<double>& scores) {
+void Proposer::tell(const std::vector<Point>& points, const std::vector<double>& scores, const std::vector<double>& weights) {
     if (method_ != Method::Cem || points.empty()) return;
-    ++generation_;
     // Refit the model to the elite: the lowest scores (closest to a violation).
     // Only points that were worlds and ran: no world and not run score infinity.
     std::vector<std::size_t> order;
@@ -83,16 +96,22 @@ void Proposer::tell(const std::vector<Point>& points, const std::vector<double>&
     if (order.size() < 2) return; // too few to fit: keep the model
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
     const auto wanted = static_cast<std::size_t>(cem_.elite * static_cast<double>(order.size()));
-    const std::size_t elite = std::min(order.size(), std::max<std::size_t>(2, wanted));
+    std::size_t elite = std::min(order.size(), std::max<std::size_t>(2, wanted));
+    while (elite < order.size() && scores[order[elite]] <= cem_.elite_at_or_below) ++elite;
+    const auto weight = [&](std::size_t k) { return weights.empty() ? 1.0 : weights[order[k]]; };
+    double total = 0;
+    for (std::size_t k = 0; k < elite; ++k) total += weight(k);
+    if (!(total > 0)) return;
     for (std::size_t i = 0; i < dims_; ++i) {
         double mean = 0, var = 0;
-        for (std::size_t k = 0; k < elite; ++k) mean += points[order[k]][i];
-        mean /= static_cast<double>(elite);
-        for (std::size_t k = 0; k < elite; ++k) var += (points[order[k]][i] - mean) * (points[order[k]][i] - mean);
-        const double sd = std::sqrt(var / static_cast<double>(elite));
+        for (std::size_t k = 0; k < elite; ++k) mean += weight(k) * points[order[k]][i];
+        mean /= total;
+        for (std::size_t k = 0; k < elite; ++k) var += weight(k) * (points[order[k]][i] - mean) * (points[order[k]][i] - mean);
+        const double sd = std::sqrt(var / total);
         mean_[i] = cem_.smoothing * mean + (1 - cem_.smoothing) * mean_[i];
         sd_[i] = std::max(cem_.min_sd, cem_.smoothing * sd + (1 - cem_.smoothing) * sd_[i]);
     }
+    fitted_ = true;
 }
 
 } // namespace forager::falsify

@@ -6,9 +6,11 @@
 //   corners  FalCAuN's order: the box's extreme corners first (all low, all
 //            high, each dimension alone high, each alone low), then uniform.
 //   uniform  independent uniform points: the baseline every falsifier reports.
-//   cem      the cross-entropy method: a Gaussian per coordinate, refitted
-//            to the best fifth of each generation's worlds, at least two
-//            (docs/falsify.md, Methods).
+//   cem      the cross-entropy method: a normal per coordinate, truncated to
+//            [0, 1], refitted to the best fifth of each generation's worlds,
+//            at least two (docs/falsify.md, Methods). forager smc's rare-event
+//            estimate fits the same model, weighted by likelihood ratios, and
+//            reads its density (docs/smc.md).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -29,6 +31,9 @@ struct CemSettings {
     double elite = 0.2;          // the share of a generation the model is refitted to
     double smoothing = 0.7;      // new model = smoothing * elite fit + (1 - smoothing) * old
     double min_sd = 0.05;        // keeps a little exploration in every coordinate
+    // Every point scoring at or below this is elite too, however many there are
+    // (forager smc: 0, all failures; falsify: -infinity, the best share only).
+    double elite_at_or_below = -1e300;
 };
 
 class Proposer {
@@ -36,15 +41,25 @@ public:
     Proposer(Method method, std::size_t dims, Rng rng, CemSettings cem = {});
     // The next points to run, at most `room` of them (room > 0).
     std::vector<Point> next(std::size_t room);
-    // Their scores, in the order proposed.
-    void tell(const std::vector<Point>& points, const std::vector<double>& scores);
+    // Their scores, in the order proposed. `weights` (one per point, or empty
+    // for all 1) weigh the elite in the refit: forager smc's likelihood ratios.
+    void tell(const std::vector<Point>& points, const std::vector<double>& scores, const std::vector<double>& weights = {});
 
-    Rng& rng() { return rng_; } // also draws each point's noise seed, in proposal order
+    // The density at `u` of the model the next points are drawn from: 1 (the
+    // uniform box) before cem's first refit, else the product of the truncated
+    // normals. Corners and uniform: 1.
+    double density(const Point& u) const;
+
+    std::size_t dims() const { return dims_; }
+
+    // A point's noise seed (1 .. 999999999), drawn from the same stream in
+    // proposal order: a world's layout and noise belong to its point.
+    std::uint64_t noise_seed() { return 1 + rng_.next() % 999999999ULL; }
 
 private:
     Point uniform_point();
     Point corner(std::size_t k) const; // the k-th structured corner
-    Point gaussian_point();
+    Point gaussian_point(); // the model's draw: each coordinate redrawn until it lies in [0, 1]
 
     Method method_;                 // what it proposes
     std::size_t dims_;              // coordinates per point
@@ -52,7 +67,7 @@ private:
     CemSettings cem_;               // cem: its settings
     std::size_t proposed_ = 0;     // points proposed so far
     std::vector<double> mean_, sd_; // cem: the sampling model
-    int generation_ = 0;           // cem: generations told
+    bool fitted_ = false;          // cem: refitted at least once (before: the uniform box)
 };
 
 } // namespace forager::falsify

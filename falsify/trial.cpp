@@ -14,8 +14,6 @@ using clock = std::chrono::steady_clock;
 double since(clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); }
 
 // Seeds stay below 10^9: short to read in a file header and to type.
-std::uint64_t draw_seed(Rng& r) { return 1 + r.next() % 999999999ULL; }
-
 std::uint64_t stream_of(const TrialSettings& ts) {
     return 1000003ULL * static_cast<std::uint64_t>(ts.trial) + static_cast<std::uint64_t>(ts.method);
 }
@@ -80,7 +78,7 @@ void propose(const sim::Space& space, const TrialSettings& ts, Proposer& propose
     batch.assign(points.size(), {});
     outcomes.assign(points.size(), {});
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::uint64_t seed = draw_seed(proposer.rng());
+        const std::uint64_t seed = proposer.noise_seed();
         try {
             batch[i] = make_candidate(space, points[i], seed, ts.duration_s);
         } catch (const sim::ScenarioError& e) {

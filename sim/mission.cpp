@@ -31,6 +31,15 @@ const std::vector<std::string>& property_names() {
     return names;
 }
 
+const std::vector<FailureKind>& failure_kinds() {
+    static const std::vector<FailureKind> kinds = {
+        {"escaped", "inside"},         {"lost", "no-loss"},       {"stuck", "no-stuck"},
+        {"undelivered", "delivers"},   {"released-away", "released-at-home"}, {"battery-away", "battery-home"},
+        {"re-collected", nullptr},     {"battery-stop", nullptr},
+    };
+    return kinds;
+}
+
 bool MissionResult::has(const std::string& kind) const {
     for (const auto& f : failures)
         if (f.kind == kind) return true;

@@ -70,6 +70,15 @@ struct Margin {
 // The properties, in the order MissionResult::margins holds them.
 const std::vector<std::string>& property_names();
 
+// The monitors' failure kinds, each with the property whose margin measures
+// it (nullptr: none, as for re-collected). Every monitor is built from a row
+// of this table (sim/parts/part.cpp refuses any other).
+struct FailureKind {
+    const char* kind;     // "escaped"
+    const char* property; // "inside"
+};
+const std::vector<FailureKind>& failure_kinds();
+
 struct MissionResult {
     std::string chart;
     std::uint64_t seed = 0;

@@ -60,18 +60,7 @@ std::string strategy_label(const std::optional<WanderMode>& wander, const std::o
     return s;
 }
 
-namespace {
-// The seeds of this shard not yet in the file, in order.
-std::vector<std::uint64_t> seeds_to_run(const SweepOptions& opt, const std::set<std::uint64_t>& done) {
-    std::vector<std::uint64_t> todo;
-    for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
-         s += static_cast<std::uint64_t>(opt.shard_count))
-        if (!done.count(s)) todo.push_back(s);
-    return todo;
-}
-
-// One seed's mission, as its JSON line: the report plus what tells sweeps apart.
-std::string mission_line(const SweepOptions& opt, std::uint64_t seed, const std::string& faults, const std::string& strategy) {
+nlohmann::json sweep_record(const SweepOptions& opt, std::uint64_t seed) {
     Scenario sc = mission_scenario(opt.space, opt.scenario, seed, &seed);
     if (opt.wander) sc.params.wander = *opt.wander;
     if (opt.exit_home) sc.params.exit_home = *opt.exit_home;
@@ -83,13 +72,23 @@ std::string mission_line(const SweepOptions& opt, std::uint64_t seed, const std:
     nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
     j["scenario"] = opt.space.empty() ? opt.scenario : opt.space; // a space's missions group under its file
     j["duration_s"] = mo.duration_s;
-    j["faults"] = faults;
-    j["strategy"] = strategy;
+    j["faults"] = faults_label(opt.faults);
+    j["strategy"] = strategy_label(opt.wander, opt.exit_home);
     if (opt.shard_count > 1) { // the study's layout, for forager report to name a missing shard (sim/sweep_merge.hpp)
         j["shard"] = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
         j["seeds"] = std::to_string(opt.first_seed) + "-" + std::to_string(opt.last_seed);
     }
-    return j.dump() + "\n";
+    return j;
+}
+
+namespace {
+// The seeds of this shard not yet in the file, in order.
+std::vector<std::uint64_t> seeds_to_run(const SweepOptions& opt, const std::set<std::uint64_t>& done) {
+    std::vector<std::uint64_t> todo;
+    for (std::uint64_t s = opt.first_seed + static_cast<std::uint64_t>(opt.shard_index - 1); s <= opt.last_seed;
+         s += static_cast<std::uint64_t>(opt.shard_count))
+        if (!done.count(s)) todo.push_back(s);
+    return todo;
 }
 
 // Lines finished in any order go out in seed order: the file is the same
@@ -137,7 +136,7 @@ std::size_t run_sweep(const SweepOptions& opt, const std::atomic<bool>& stop,
             if (i >= todo.size()) return;
             std::string line;
             try {
-                line = mission_line(opt, todo[i], faults, strategy);
+                line = sweep_record(opt, todo[i]).dump() + "\n";
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mu);
                 if (!failure) failure = std::current_exception();

@@ -8,6 +8,8 @@
 #include <set>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/mission.hpp"
 
 namespace forager::sim {
@@ -40,6 +42,11 @@ std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& ch
 // "wander=random-moves exit-home=edge-follow" ("" for the paper's final strategies;
 // wander=ballistic, persistent or levy for forager's).
 std::string strategy_label(const std::optional<WanderMode>& wander, const std::optional<ExitMode>& exit_home);
+
+// Seed `seed`'s mission as its JSON line holds it: the mission's report
+// (sim/report.hpp) with the scenario (or space), duration, fault and strategy
+// labels that tell sweeps apart. forager smc's Monte Carlo missions are these.
+nlohmann::json sweep_record(const SweepOptions& opt, std::uint64_t seed);
 
 // Runs the missions not yet in `out`, appending their lines in seed order.
 // Stops taking new seeds once `stop` is set (SIGINT); the file stays valid.

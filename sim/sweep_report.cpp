@@ -14,6 +14,7 @@
 
 #include "sim/report.hpp"
 #include "statecharts/charts.hpp"
+#include "stats/binomial.hpp"
 
 namespace forager::sim {
 
@@ -47,10 +48,8 @@ Stats stats_of(std::vector<double> v) {
 
 std::pair<double, double> wilson95(int k, int n) {
     if (n <= 0) return {0, 0};
-    const double z = 1.96, nn = n, p = k / nn;
-    const double centre = (p + z * z / (2 * nn)) / (1 + z * z / nn);
-    const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
-    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+    const stats::Interval i = stats::wilson(k, n, 1.96);
+    return {i.lo, i.hi};
 }
 
 namespace {

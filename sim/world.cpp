@@ -66,13 +66,6 @@ World::Odometry World::draw_odometry(const RobotSpec& spec, std::uint64_t seed, 
     return o;
 }
 
-double gaussian(Rng& r, double sd) {
-    if (sd <= 0) return 0;
-    const double u1 = (static_cast<double>(r.next() >> 11) + 1.0) / 9007199254740993.0;
-    const double u2 = r.unit();
-    return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
-}
-
 World::World(const Arena& arena, const RobotSpec& spec, std::uint64_t seed)
     : arena_(arena), spec_(spec), noise_(Rng::seeded(seed, 200)), far_noise_(Rng::seeded(seed, 202)), world_(std::make_unique<b2World>(b2Vec2(0, 0))),
       battery_mv_(spec.battery_start_mv) {

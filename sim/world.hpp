@@ -107,8 +107,4 @@ private:
     double ultrasonic_cm();
 };
 
-// Gaussian noise from the project's own generator (Box-Muller), so runs are
-// identical on every standard library.
-double gaussian(Rng& r, double sd);
-
 } // namespace forager::sim

@@ -39,5 +39,6 @@ add_executable(forager
   cli/cmd_sim.cpp
   cli/cmd_sweep.cpp
   cli/cmd_falsify.cpp
+  cli/cmd_smc.cpp
   cli/mission_options.cpp)
-target_link_libraries(forager PRIVATE forager_falsify forager_sim forager_verify forager_charts forager_core forager_options CLI11::CLI11 forager_warnings)
+target_link_libraries(forager PRIVATE forager_smc forager_falsify forager_sim forager_verify forager_charts forager_core forager_options CLI11::CLI11 forager_warnings)

@@ -118,3 +118,19 @@ set_tests_properties(slurm.cluster PROPERTIES LABELS slurm TIMEOUT 300)
 
 # forager export: Qt SCXML against MSM, Mermaid through mermaid, the docs' blocks (tests/export).
 add_subdirectory(export)
+
+# forager smc's statistics against known truths (synthetic missions: seconds).
+add_executable(forager_smc_tests smc/smc_test.cpp)
+target_link_libraries(forager_smc_tests PRIVATE forager_smc GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_smc_tests DISCOVERY_TIMEOUT 60)
+# The exact intervals against scipy's (Debian's python3-scipy: /usr/bin/python3, not a virtualenv's).
+add_executable(intervals_print smc/intervals_print.cpp)
+target_link_libraries(intervals_print PRIVATE forager_stats forager_warnings)
+find_program(FORAGER_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME smc.scipy_intervals COMMAND ${FORAGER_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/smc/scipy_intervals_test.py $<TARGET_FILE:intervals_print>)
+add_test(NAME smc.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smc/smc_cli_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR})
+# On real missions against a 2000-mission sweep (about 20 s on two cores).
+# Labelled smc-real and left out of the sanitizer run (CI time): its code runs
+# there in smc.cli, on fewer missions.
+add_test(NAME smc.against_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smc/against_sweep_test.sh $<TARGET_FILE:forager>)
+set_tests_properties(smc.against_sweep PROPERTIES TIMEOUT 900 LABELS smc-real)

@@ -1,6 +1,8 @@
 #include "sim/parts/part.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <stdexcept>
 
 namespace forager::sim {
 
@@ -11,6 +13,10 @@ constexpr double kViolated = 0.001;
 } // namespace
 
 Monitor::Monitor(const char* kind, const char* property, const char* why_fine) : kind_(kind), property_(property) {
+    const auto same = [](const char* a, const char* b) { return a == nullptr ? b == nullptr : b != nullptr && std::strcmp(a, b) == 0; };
+    const auto& kinds = failure_kinds();
+    if (std::none_of(kinds.begin(), kinds.end(), [&](const FailureKind& k) { return same(k.kind, kind) && same(k.property, property); }))
+        throw std::logic_error(std::string("monitor '") + kind + "' is not a row of sim::failure_kinds()");
     margin_.property = property ? property : "";
     margin_.value = 1;
     margin_.why = why_fine;

@@ -70,14 +70,7 @@ void add_search_options(CLI::App& cmd, falsify::FalsifyOptions& o, std::string& 
     cmd.add_option("--method", methods, "corners, uniform, cem, or several with commas (side by side)")->capture_default_str();
     cmd.add_option("--trials", o.trials, "independent trials per method")->check(options::integer_in(1, 100000))->capture_default_str();
     cmd.add_option("--jobs", o.jobs, "parallel missions (default: the machine's cores)")->check(options::integer_in(1, 1024));
-    cmd.add_option_function<std::string>(
-           "--shard",
-           [&o](const std::string& v) {
-               const auto [i, n] = options::ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
-               o.shard_index = static_cast<int>(i);
-               o.shard_count = static_cast<int>(n);
-           },
-           "I/N: run trials I, I + N, ... (cluster job arrays)");
+    add_shard_option(cmd, o.shard_index, o.shard_count, "I/N: run trials I, I + N, ... (cluster job arrays)");
     cmd.add_option("--seed", o.seed, "fixes every trial's random stream")->check(options::seed())->capture_default_str();
     cmd.add_flag("--all", o.all, "go on after a trial's first violation, to the budget");
     cmd.add_option("--flaky", o.flaky_seeds, "noise seeds each shrunk scenario is rerun under")->check(options::integer_in(0, 100000))->capture_default_str();

@@ -52,15 +52,7 @@ Run add_sweep(CLI::App& app) {
         ->excludes(scenario);
     add_duration_option(*cmd, o->duration_s, "simulated seconds per mission (default: the scenario's)");
     cmd->add_option("--jobs", o->jobs, "parallel missions (default: the machine's cores)")->check(options::integer_in(1, 1024));
-    cmd->add_option_function<std::string>(
-           "--shard",
-           [o](const std::string& v) {
-               const auto [i, n] = options::ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
-               o->shard_index = static_cast<int>(i);
-               o->shard_count = static_cast<int>(n);
-           },
-           "I/N: run every N-th seed, starting at the I-th (cluster job arrays)")
-        ->default_str("1/1");
+    add_shard_option(*cmd, o->shard_index, o->shard_count, "I/N: run every N-th seed, starting at the I-th (cluster job arrays)");
     add_fault_options(*cmd, o->faults);
     options::add_wander_option(*cmd, o->wander);
     options::add_exit_home_option(*cmd, o->exit_home);

@@ -24,6 +24,10 @@ std::string chart_for(const CLI::Option& chart_option, const std::string& chart,
 // finite number in (0, 1e7], the range a scenario's duration_s may take too.
 CLI::Option* add_duration_option(CLI::App& app, double& seconds, const std::string& help);
 
+// --shard I/N for the commands that split their work across cluster tasks
+// (sweep, falsify, smc): 1 <= I <= N, into `index` and `count`.
+CLI::Option* add_shard_option(CLI::App& app, int& index, int& count, const std::string& help);
+
 // Reads a JSON trace written by `forager check --trace-dir` (throws, naming the file).
 verify::Trace read_trace(const std::string& path, const ChartGraph& g);
 
@@ -49,5 +53,6 @@ Run add_sweep(CLI::App& app);
 Run add_replay(CLI::App& app);
 Run add_report(CLI::App& app);
 Run add_falsify(CLI::App& app);
+Run add_smc(CLI::App& app);
 
 } // namespace forager::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
         forager::cli::add_replay(app),
         forager::cli::add_report(app),
         forager::cli::add_falsify(app),
+        forager::cli::add_smc(app),
     };
     try {
         app.parse(argc, argv);

@@ -1,5 +1,5 @@
-// The options forager sim and forager sweep share: the mission's duration and
-// fault injection (over a scenario's [faults]).
+// The options forager's mission commands share: the mission's duration, fault
+// injection (over a scenario's [faults]) and --shard (sweep, falsify, smc).
 #include <string>
 
 #include "cli/commands.hpp"
@@ -10,6 +10,19 @@ namespace forager::cli {
 
 CLI::Option* add_duration_option(CLI::App& app, double& seconds, const std::string& help) {
     return app.add_option("--duration", seconds, help)->check(options::number_in({0.0, 1e7, true}, "seconds"));
+}
+
+CLI::Option* add_shard_option(CLI::App& app, int& index, int& count, const std::string& help) {
+    return app
+        .add_option_function<std::string>(
+            "--shard",
+            [&index, &count](const std::string& v) {
+                const auto [i, n] = options::ordered_pair("--shard", v, '/', 1, 999999, "I/N", "I <= N");
+                index = static_cast<int>(i);
+                count = static_cast<int>(n);
+            },
+            help)
+        ->default_str("1/1");
 }
 
 void add_fault_options(CLI::App& app, sim::Faults& f) {

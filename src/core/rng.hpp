@@ -1,6 +1,7 @@
 #pragma once
 // A small seeded generator (SplitMix64) with its own integer mapping, so the
 // same seed gives the same draws on every compiler and standard library.
+#include <cmath>
 #include <cstdint>
 
 namespace forager {
@@ -29,5 +30,14 @@ struct Rng {
     // Uniform in [0, 1): the top 53 bits, exactly scaled.
     double unit() { return static_cast<double>(next() >> 11) / 9007199254740992.0; }
 };
+
+// Normal with mean 0 and deviation sd (Box-Muller, one draw of the pair), so
+// the simulator's noise and every sampler get the same draws everywhere.
+inline double gaussian(Rng& r, double sd) {
+    if (sd <= 0) return 0;
+    const double u1 = (static_cast<double>(r.next() >> 11) + 1.0) / 9007199254740993.0; // in (0, 1]: log is finite
+    const double u2 = r.unit();
+    return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2);
+}
 
 } // namespace forager

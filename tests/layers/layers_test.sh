@@ -12,19 +12,21 @@ cd "$root"
 rules='
 src/core        core
 src/options     core options
+stats           stats
 statecharts     core statecharts
 verify          core verify
-sim             core statecharts sim
+sim             core statecharts stats sim
 falsify         core statecharts verify sim falsify
-src/cli         core options statecharts verify sim falsify cli
+smc             core statecharts stats sim falsify smc
+src/cli         core options statecharts verify stats sim falsify smc cli
 src/ev3         core options statecharts ev3
-bench           core options statecharts verify sim falsify ev3 bench
-tests           core options statecharts verify sim falsify cli ev3 tests
+bench           core options statecharts verify stats sim falsify smc ev3 bench
+tests           core options statecharts verify stats sim falsify smc cli ev3 tests
 '
 # An include's first component -> the folder it lives in.
 # "src/..." is no layer: include by layer (core/..., cli/...), never by path.
 declare -A home=([core]=src/core [options]=src/options [statecharts]=statecharts [verify]=verify
-                 [sim]=sim [falsify]=falsify [cli]=src/cli [ev3]=src/ev3 [bench]=bench [tests]=tests [src]=src)
+                 [stats]=stats [sim]=sim [falsify]=falsify [smc]=smc [cli]=src/cli [ev3]=src/ev3 [bench]=bench [tests]=tests [src]=src)
 
 broken=0
 # Every source file belongs to a folder the rules name.
@@ -50,7 +52,7 @@ while read -r folder allowed; do
     [ "$first" != "$target" ] || continue # a file beside this one, or a library's
     [ -n "${home[$first]:-}" ] || continue # a third-party header (boost/..., box2d/...)
     if [[ " $allowed " != *" $first "* ]]; then
-      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts < verify | sim < falsify < cli | ev3 | bench (docs/architecture.md)"
+      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts | stats < verify | sim < falsify < smc < cli | ev3 | bench (docs/architecture.md)"
       broken=1
     fi
   done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include' --include='*.hpp' --include='*.cpp' --include='*.h' "$folder" || true)

@@ -26,9 +26,24 @@ trap 'exit 1' INT TERM
 t0=$(date +%s)
 one_node_start "$work/cluster" 2>"$work/start.err" || fail "the one-node Slurm did not start: $(cat "$work/start.err")"
 # After the start: it stops an earlier run's jobs, which could still write here.
-rm -rf "$work/sweep" "$work/falsify" "$work/local"
+rm -rf "$work/sweep" "$work/falsify" "$work/smc" "$work/local"
 mkdir -p "$work/local"
 echo "cluster up in $(($(date +%s) - t0)) s: $(sinfo -h -N -o '%N %t %c CPUs')"
+
+# smc: Wald's test as 4 array tasks sharing the first 120 missions, merged and
+# decided without a mission of its own, against one local run.
+smc_test() {
+  smc_args=('Pr[<=60](<> escaped) <= 0.05' --chart paper)
+  sbatch --wait --array=1-4 --chdir="$work" --output="$work/smc-%a.log" "$root/bench/slurm/smc.sbatch" "$work/smc" \
+    "${smc_args[@]}" --max-missions 120 >"$work/sbatch-smc.txt" 2>&1 || fail "sbatch smc: $(cat "$work/sbatch-smc.txt" "$work"/smc-*.log)"
+  cat "$work"/smc/part-*.jsonl >"$work/smc-all.jsonl"
+  [ "$(wc -l <"$work/smc-all.jsonl")" -eq 120 ] || fail "the smc parts hold $(wc -l <"$work/smc-all.jsonl") lines, want 120"
+  "$forager" smc "${smc_args[@]}" --out "$work/smc-all.jsonl" --json "$work/smc-merged.json" >"$work/smc-merged.txt" 2>/dev/null
+  "$forager" smc "${smc_args[@]}" --jobs 2 --json "$work/smc-local.json" >"$work/smc-local.txt" 2>/dev/null
+  cmp -s "$work/smc-merged.txt" "$work/smc-local.txt" || fail "the merged smc decision differs: $(cat "$work/smc-merged.txt" "$work/smc-local.txt")"
+  grep -q '"written": 0' "$work/smc-merged.json" || fail "the merged smc decision ran missions of its own"
+  echo "smc: 4 parts merged = local --jobs 2 ($(head -1 "$work/smc-local.txt")), $(($(date +%s) - t0)) s so far"
+}
 
 # A sweep line without what its input does not decide (the wall time) or
 # what says which shard ran it; sorted by seed.
@@ -122,4 +137,5 @@ if "$forager" falsify --merge "$work/falsify/shard-1" "$work/falsify/shard-2" "$
 fi
 grep -q "shard 3/4 is missing: not among $work/falsify/shard-1, $work/falsify/shard-2, $work/falsify/shard-4" "$work/merge-3.err" ||
   fail "falsify --merge without shard 3 did not name it: $(cat "$work/merge-3.err")"
-echo "falsify: 4 shards merged = local --jobs 2 ($found violations, every file the same), $(($(date +%s) - t0)) s in all"
+echo "falsify: 4 shards merged = local --jobs 2 ($found violations, every file the same), $(($(date +%s) - t0)) s so far"
+smc_test

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# forager smc's figures (docs/smc.md, "Performance"), on held-out seeds
+# (300001 on: apart from the development seeds and bench/goal.sh's):
+#  1. Wald's test of Pr[<=1560](<> escaped) <= 0.02 for fixed on the paper
+#     family: the missions it used beside Wald's expected numbers and the
+#     fixed-sample size of the same errors;
+#  2. a rare failure of fixed estimated two ways at the same relative error:
+#     cross-entropy importance sampling over the space, then plain Monte Carlo
+#     run sequentially to the relative half-width CE-IS reached (or 50%,
+#     where CE-IS did worse); missions and wall time of each, on this
+#     machine's cores.
+#   bench/smc.sh FORAGER ROOT OUTDIR [--jobs N]
+set -euo pipefail
+[ $# -ge 3 ] || { echo "usage: $0 FORAGER ROOT OUTDIR [--jobs N]" >&2; exit 2; }
+forager=$1 root=$2 out=$3
+shift 3
+jobs=2
+[ "${1:-}" = --jobs ] && jobs=$2
+mkdir -p "$out"
+say() { echo "[smc bench $(date +%H:%M:%S)] $*" >&2; }
+timed() { # timed NAME ARGS...: runs forager smc, keeps its output and wall time
+  local name=$1
+  shift
+  local t0
+  t0=$(date +%s.%N)
+  "$forager" smc "$@" --jobs "$jobs" --json "$out/$name.json" >"$out/$name.txt" 2>"$out/$name.err" || [ $? -le 1 ]
+  awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f\n", b - a }' >"$out/$name.wall"
+  cat "$out/$name.txt"
+  echo "  wall time: $(cat "$out/$name.wall") s on $jobs threads"
+}
+# CE-IS's interval half-width over its estimate: what --relative asks of plain Monte Carlo.
+rel() { tr -d ' \n' <"$1" | grep -o '"relative_half_width":[^,}]*' | cut -d: -f2; }
+
+say "1/3: Wald's test, fixed on the paper family (a few hundred missions)"
+timed sprt 'Pr[<=1560](<> escaped) <= 0.02' --chart fixed --space "$root/spaces/paper-family.toml" --seed 300001
+for case in "stuck default-arena 1200" "escaped paper-family 1560"; do
+  read -r event space horizon <<<"$case"
+  say "2/3: ce-is, fixed $event on $space (levels of 200 missions, 1000 to estimate)"
+  timed "ce-$event" "Pr[<=$horizon](<> $event)" --chart fixed --method ce-is --space "$root/spaces/$space.toml" --seed 300001
+  r=$(rel "$out/ce-$event.json")
+  case $r in '' | *[!0-9.e-]*) say "ce-is reached no estimate for $event: no Monte Carlo run to compare"; continue ;; esac
+  # Plain Monte Carlo to the same relative half-width, or to 50% where CE-IS did worse than that.
+  r=$(awk -v r="$r" 'BEGIN { printf "%.4f", r < 0.5 ? r : 0.5 }')
+  say "3/3: plain Monte Carlo, fixed $event on $space, to the relative half-width $r"
+  timed "mc-$event" "Pr[<=$horizon](<> $event)" --chart fixed --space "$root/spaces/$space.toml" --seed 300001 --relative "$r" --max-missions 40000
+done
