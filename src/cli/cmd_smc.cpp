@@ -316,12 +316,12 @@ Run add_smc(CLI::App& app) {
     cmd->add_option("--space", o->space, "a search space: every mission runs the world its seed draws (ce-is: the space sampled)")->check(CLI::ExistingFile)->excludes(scenario);
     cmd->add_option("--method", o->method, "mc (Monte Carlo over seeds) or ce-is (cross-entropy importance sampling over --space)")
         ->check(CLI::IsMember({"mc", "ce-is"}));
-    cmd->add_option("--alpha", o->alpha, "test: the chance of deciding 'holds' when p is at the far edge of the indifference region")->check(options::number_in({0.0, 0.5}));
-    cmd->add_option("--beta", o->beta, "test: the chance of deciding 'does not hold' when p is at the near edge")->check(options::number_in({0.0, 0.5}));
-    cmd->add_option("--delta", o->delta, "test: the indifference region's half-width around THETA (default: min(THETA, 1 - THETA) / 2)")->check(options::number_in({0.0, 0.5}));
-    cmd->add_option("--epsilon", o->epsilon, "estimate: the absolute error Okamoto's bound sizes the sample for (default 0.05)")->check(options::number_in({0.0, 0.5}));
-    cmd->add_option("--confidence", o->confidence, "estimate: the intervals' and the bound's confidence (default 0.95)")->check(options::number_in({0.0, 1.0}));
-    cmd->add_option("--relative", o->relative, "estimate: go on until the exact interval's half-width is at most R times the estimate")->check(options::number_in({0.0, 1.0}));
+    cmd->add_option("--alpha", o->alpha, "test: the chance of deciding 'holds' when p is at the far edge of the indifference region")->check(options::number_in({0.0, 0.49, true}));
+    cmd->add_option("--beta", o->beta, "test: the chance of deciding 'does not hold' when p is at the near edge")->check(options::number_in({0.0, 0.49, true}));
+    cmd->add_option("--delta", o->delta, "test: the indifference region's half-width around THETA (default: min(THETA, 1 - THETA) / 2)")->check(options::number_in({0.0, 0.5, true}));
+    cmd->add_option("--epsilon", o->epsilon, "estimate: the absolute error Okamoto's bound sizes the sample for (default 0.05)")->check(options::number_in({0.0, 0.5, true}));
+    cmd->add_option("--confidence", o->confidence, "estimate: the intervals' and the bound's confidence (default 0.95)")->check(options::number_in({0.0, 0.999999, true}));
+    cmd->add_option("--relative", o->relative, "estimate: go on until the exact interval's half-width is at most R times the estimate")->check(options::number_in({0.0, 1.0, true}));
     cmd->add_option("--max-missions", o->max_missions, "at most M missions (test: default 10 x the fixed-sample size; with --shard: the missions shared)")->check(options::integer_in(1, 100000000));
     cmd->add_option("--population", o->ce.population, "ce-is: missions per cross-entropy level (default 200)")->check(options::integer_in(10, 1000000));
     cmd->add_option("--levels", o->ce.max_levels, "ce-is: cross-entropy levels at most (default 12)")->check(options::integer_in(1, 100));

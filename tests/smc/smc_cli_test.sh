@@ -40,6 +40,11 @@ refused "^forager: error: --shard: give --max-missions M" "$q <= 0.1" --shard 1/
 refused "^forager: error: --shard" "$q" --shard 3/2
 refused "^forager: error: --alpha" "$q <= 0.1" --alpha nan
 refused "^forager: error: --confidence" "$q" --confidence 1.5
+refused "^forager: error: --confidence" "$q" --confidence 1
+refused "^forager: error: --epsilon" "$q" --epsilon 0
+refused "^forager: error: --alpha" "$q <= 0.1" --alpha 0
+refused "^forager: error: --beta" "$q <= 0.1" --beta 0.5
+refused "^forager: error: --relative" "$q" --relative 0
 refused "^forager: error: --method" "$q" --method annealing
 refused "^forager: error: --space" "$q" --space "$tmp/none.toml"
 printf 'not json\n' >"$tmp/bad.jsonl"
@@ -78,6 +83,25 @@ printf '{"chart":"paper","seed":26,"dura' >>"$tmp/resumed.jsonl" # a line cut sh
 grep -q "25 read back" "$tmp/resumed.err" || fail "the resumed run did not read back 25 missions: $(cat "$tmp/resumed.err")"
 cmp -s <(result "$tmp/j1.json" | grep -v read_back) <(result "$tmp/resumed.json") || fail "resumed differs: $(diff <(result "$tmp/j1.json") <(result "$tmp/resumed.json"))"
 cmp -s <(lines "$tmp/j1.jsonl") <(lines "$tmp/resumed.jsonl") || fail "the resumed file differs from the uninterrupted one"
+
+# Interrupted by Ctrl-C (SIGINT, once the run has written 40 missions): exit
+# 130, a valid file, and the rerun resumes it to the uninterrupted result.
+e='Pr[<=20](<> lost)'
+"$forager" smc "$e" --chart paper --epsilon 0.04 --json "$tmp/whole.json" >"$tmp/whole.txt" 2>/dev/null || fail "the uninterrupted estimate failed"
+"$forager" smc "$e" --chart paper --epsilon 0.04 --out "$tmp/int.jsonl" >"$tmp/int.txt" 2>/dev/null &
+pid=$!
+for _ in $(seq 1 600); do
+  [ "$(cat "$tmp/int.jsonl" 2>/dev/null | wc -l)" -ge 40 ] && break
+  sleep 0.05
+done
+kill -INT "$pid" 2>/dev/null
+wait "$pid"
+rc=$?
+[ "$rc" -eq 130 ] || fail "an interrupted estimate exited $rc, want 130: $(cat "$tmp/int.txt")"
+grep -q "interrupted" "$tmp/int.txt" || fail "the interrupted estimate does not say so: $(cat "$tmp/int.txt")"
+"$forager" smc "$e" --chart paper --epsilon 0.04 --out "$tmp/int.jsonl" --json "$tmp/int.json" >"$tmp/resumed.txt" 2>/dev/null || fail "the resumed estimate failed"
+cmp -s "$tmp/whole.txt" "$tmp/resumed.txt" || fail "resumed after Ctrl-C: $(cat "$tmp/resumed.txt"), uninterrupted: $(cat "$tmp/whole.txt")"
+[ "$(wc -l <"$tmp/int.jsonl")" -eq "$(grep -o '"missions": [0-9]*' "$tmp/whole.json" | grep -o '[0-9]*$')" ] || fail "the resumed file does not hold every mission once"
 
 # The Monte Carlo missions are forager sweep's: the same lines, and forager report reads them.
 "$forager" sweep --chart paper --seeds 1-$used --duration 60 --jobs 2 --out "$tmp/sweep.jsonl" 2>/dev/null || fail "sweep failed"
