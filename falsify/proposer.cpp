@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/arena.hpp"
 
 namespace forager::falsify {
 namespace {
@@ -65,7 +66,7 @@ double Proposer::density(const Point& u) const {
     for (std::size_t i = 0; i < dims_; ++i) {
         const double z = (u[i] - mean_[i]) / sd_[i];
         const double mass = normal_cdf((1 - mean_[i]) / sd_[i]) - normal_cdf(-mean_[i] / sd_[i]);
-        d *= std::exp(-0.5 * z * z) / (sd_[i] * std::sqrt(2 * 3.14159265358979323846)) / mass;
+        d *= std::exp(-0.5 * z * z) / (sd_[i] * std::sqrt(2 * sim::kPi)) / mass;
     }
     return d;
 }

@@ -52,8 +52,9 @@ public:
 
     std::size_t dims() const { return dims_; }
 
-    // A point's noise seed (1 .. 999999999), drawn from the same stream in
-    // proposal order: a world's layout and noise belong to its point.
+    // A point's noise seed, drawn from the same stream in proposal order (a
+    // world's layout and noise belong to its point); below 10^9, short to
+    // read in a file header and to type.
     std::uint64_t noise_seed() { return 1 + rng_.next() % 999999999ULL; }
 
 private:

@@ -13,7 +13,6 @@ namespace {
 using clock = std::chrono::steady_clock;
 double since(clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); }
 
-// Seeds stay below 10^9: short to read in a file header and to type.
 std::uint64_t stream_of(const TrialSettings& ts) {
     return 1000003ULL * static_cast<std::uint64_t>(ts.trial) + static_cast<std::uint64_t>(ts.method);
 }

@@ -17,8 +17,8 @@ struct Outcome {
 // Called from several threads at once.
 using MissionFn = std::function<Outcome(std::uint64_t seed)>;
 
-// How a sequence of missions runs: seeds first, first + 1, ... in batches of
-// `jobs` threads; outcomes are read in seed order, so where a sequential rule
+// How a sequence of missions runs: seeds first, first + 1, ... in batches
+// (smc/batches.hpp); outcomes are read in seed order, so where a sequential rule
 // stops does not depend on the batches. `used` sees each outcome read, in
 // order (forager smc writes its mission's line then).
 struct SequenceSettings {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "falsify/parallel.hpp"
+#include "smc/batches.hpp"
 
 namespace forager::smc {
 
@@ -58,24 +58,18 @@ std::vector<PointMission> draw_defensive(falsify::Proposer& model, std::uint64_t
     return out;
 }
 
-// Runs the missions whose slot `take` allows, in batches of four a thread,
-// telling `used` of each in order; the others stay invalid. False when the
-// stop flag ended it early.
+// Runs the missions whose slot `take` allows, telling `used` of each in
+// order; the others stay invalid. False when the stop flag ended it early.
 bool run(const std::vector<PointMission>& ms, const RareEventSettings& s, const PointFn& mission,
          const std::function<bool(std::size_t)>& take, std::vector<Outcome>& out) {
     out.assign(ms.size(), Outcome{false, false, kInf});
-    const std::size_t batch = 4 * static_cast<std::size_t>(std::max(1, s.jobs));
-    for (std::size_t first = 0; first < ms.size(); first += batch) {
-        if (s.stop != nullptr && s.stop->load()) return false;
-        const std::size_t n = std::min(batch, ms.size() - first);
-        falsify::parallel_for(n, s.jobs, [&](std::size_t i) {
-            if (take(first + i)) out[first + i] = mission(ms[first + i]);
+    const BatchEnd end = in_batches(
+        ms.size(), s.jobs, s.stop, [&](std::size_t i) { if (take(i)) out[i] = mission(ms[i]); },
+        [&](std::size_t i) {
+            if (take(i) && s.used) s.used(ms[i], out[i]);
+            return false;
         });
-        if (s.used)
-            for (std::size_t i = first; i < first + n; ++i)
-                if (take(i)) s.used(ms[i], out[i]);
-    }
-    return true;
+    return end != BatchEnd::Stopped;
 }
 
 // Phase 1, one CE level: run it, find its threshold, refit the model.

@@ -6,35 +6,28 @@
 #include <utility>
 #include <vector>
 
-#include "falsify/parallel.hpp"
+#include "smc/batches.hpp"
 
 namespace forager::smc {
 namespace {
 // Reads outcomes in seed order until `enough(counts)` says so or
-// max_missions are read; returns what was read.
-// Outcome k (0-based) is mission seed_of(k).
+// max_missions are read; returns what was read. Outcome k (0-based) is
+// mission seed_of(k).
 template <class Enough, class SeedOf>
 Counts run_sequence(const MissionFn& mission, const SequenceSettings& s, Enough&& enough, SeedOf&& seed_of) {
     Counts c;
-    // Four missions a thread per batch: little waiting at a batch's end, and
-    // few missions run past the one a rule stops at.
-    const std::int64_t batch = 4 * std::max(1, s.jobs);
-    while (c.missions < s.max_missions) {
-        if (s.stop != nullptr && s.stop->load()) {
-            c.interrupted = true;
-            break;
-        }
-        const std::int64_t n = std::min(batch, s.max_missions - c.missions);
-        const auto first = static_cast<std::uint64_t>(c.missions);
-        std::vector<Outcome> out(static_cast<std::size_t>(n));
-        falsify::parallel_for(out.size(), s.jobs, [&](std::size_t i) { out[i] = mission(seed_of(first + i)); });
-        for (std::size_t i = 0; i < out.size(); ++i) {
+    std::vector<Outcome> out(batch_size(s.jobs)); // one batch at a time
+    const auto n = static_cast<std::size_t>(std::max<std::int64_t>(0, s.max_missions));
+    const BatchEnd end = in_batches(
+        n, s.jobs, s.stop, [&](std::size_t k) { out[k % out.size()] = mission(seed_of(k)); },
+        [&](std::size_t k) {
+            const Outcome& o = out[k % out.size()];
             ++c.missions;
-            if (out[i].holds) ++c.holds;
-            if (s.used) s.used(seed_of(first + i), out[i]);
-            if (enough(c)) return c;
-        }
-    }
+            if (o.holds) ++c.holds;
+            if (s.used) s.used(seed_of(k), o);
+            return enough(c);
+        });
+    c.interrupted = end == BatchEnd::Stopped;
     return c;
 }
 

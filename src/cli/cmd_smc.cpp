@@ -202,8 +202,8 @@ void rare_json(const smc::RareEventResult& r, nlohmann::json& j) {
     j["interrupted"] = r.interrupted;
 }
 
-int rare(const SmcOptions& o, const smc::Query& q, const smc::MissionSettings& ms, const smc::MissionLog& log, smc::FreshRecords& fresh,
-         smc::MissionLog& writer, Progress& progress, nlohmann::json& j) {
+int rare(const SmcOptions& o, const smc::Query& q, const smc::MissionSettings& ms, smc::MissionLog& log, smc::FreshRecords& fresh,
+         Progress& progress, nlohmann::json& j) {
     const sim::Space space = sim::load_space(o.space);
     if (space.dims.empty()) throw std::invalid_argument("--method ce-is: the space '" + o.space + "' has no range to sample");
     smc::RareEventSettings s = o.ce;
@@ -216,7 +216,7 @@ int rare(const SmcOptions& o, const smc::Query& q, const smc::MissionSettings& m
     s.stop = &g_stop;
     s.used = [&](const smc::PointMission& m, const smc::Outcome& out) {
         const nlohmann::json rec = fresh.take(smc::point_key(m));
-        if (!rec.is_null()) writer.append(rec);
+        if (!rec.is_null()) log.append(rec);
         if (out.valid) progress.tick(out.holds);
     };
     const smc::RareEventResult r = smc::rare_event(s, smc::point_missions(ms, space, log, fresh));
@@ -244,8 +244,8 @@ void check_combination(const SmcOptions& o, const CLI::App& cmd, const smc::Quer
 }
 
 // Monte Carlo over seeds: a shard's share, a test or an estimate.
-int monte_carlo(const SmcOptions& o, const smc::Query& q, const smc::MissionSettings& ms, const smc::MissionLog& log, smc::FreshRecords& fresh,
-                smc::MissionLog& writer, Progress& progress, nlohmann::json& j) {
+int monte_carlo(const SmcOptions& o, const smc::Query& q, const smc::MissionSettings& ms, smc::MissionLog& log, smc::FreshRecords& fresh,
+                Progress& progress, nlohmann::json& j) {
     smc::SequenceSettings seq;
     seq.first = o.seed;
     seq.max_missions = o.max_missions;
@@ -253,7 +253,7 @@ int monte_carlo(const SmcOptions& o, const smc::Query& q, const smc::MissionSett
     seq.stop = &g_stop;
     seq.used = [&](std::uint64_t seed, const smc::Outcome& out) {
         const nlohmann::json rec = fresh.take(seed);
-        if (!rec.is_null()) writer.append(rec);
+        if (!rec.is_null()) log.append(rec);
         progress.tick(out.holds);
     };
     const smc::MissionFn missions = smc::monte_carlo_missions(ms, log, fresh);
@@ -281,8 +281,7 @@ int run(const SmcOptions& o, const CLI::App& cmd, const CLI::Option& chart_optio
     if (!o.space.empty()) sim::load_space(o.space); // a bad file is named before any mission
     check_combination(o, cmd, q);
 
-    const smc::MissionLog log(o.out, ms);
-    smc::MissionLog writer(o.out, smc::MissionSettings{});
+    smc::MissionLog log(o.out, ms);
     smc::FreshRecords fresh;
     Progress progress;
     nlohmann::json j = {{"query", smc::format_query(q)}, {"chart", ms.chart}, {"scenario", smc::scenario_label(ms)},
@@ -291,16 +290,16 @@ int run(const SmcOptions& o, const CLI::App& cmd, const CLI::Option& chart_optio
     auto* previous = std::signal(SIGINT, on_smc_sigint);
     int rc = 0;
     try {
-        rc = o.method == "ce-is" ? rare(o, q, ms, log, fresh, writer, progress, j) : monte_carlo(o, q, ms, log, fresh, writer, progress, j);
+        rc = o.method == "ce-is" ? rare(o, q, ms, log, fresh, progress, j) : monte_carlo(o, q, ms, log, fresh, progress, j);
     } catch (...) {
         std::signal(SIGINT, previous);
         throw;
     }
     std::signal(SIGINT, previous);
     progress.done();
-    j["written"] = writer.written();
+    j["written"] = log.written();
     if (!o.out.empty())
-        std::cerr << "forager smc: " << writer.written() << " missions written to " << o.out
+        std::cerr << "forager smc: " << log.written() << " missions written to " << o.out
                   << (log.read_back() ? ", " + std::to_string(log.read_back()) + " read back" : "") << "\n";
     if (!o.json.empty()) write_file_atomic(o.json, j.dump(2) + "\n");
     return rc;

@@ -37,7 +37,7 @@ inline double gaussian(Rng& r, double sd) {
     if (sd <= 0) return 0;
     const double u1 = (static_cast<double>(r.next() >> 11) + 1.0) / 9007199254740993.0; // in (0, 1]: log is finite
     const double u2 = r.unit();
-    return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2);
+    return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2); // pi: sim::kPi, which core cannot include
 }
 
 } // namespace forager
