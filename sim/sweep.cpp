@@ -16,36 +16,39 @@
 
 namespace forager::sim {
 
+void read_mission_lines(const std::string& path, const std::function<void(const nlohmann::json&, int)>& visit) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    std::size_t pos = 0, good_end = 0;
+    int line_no = 0;
+    while (pos < text.size()) {
+        const std::size_t nl = text.find('\n', pos);
+        if (nl == std::string::npos) break; // cut short: cut away below
+        ++line_no;
+        const std::string line = text.substr(pos, nl - pos);
+        pos = good_end = nl + 1;
+        if (line.empty()) continue;
+        const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_discarded() || !j.is_object() || !j.contains("seed") || !j.contains("chart") || !j["seed"].is_number_unsigned())
+            throw std::runtime_error(path + ":" + std::to_string(line_no) + ": not a mission record");
+        visit(j, line_no);
+    }
+    if (good_end < text.size()) { // an interrupted last line: cut it away
+        std::ofstream trunc(path, std::ios::binary | std::ios::trunc);
+        trunc.write(text.data(), static_cast<std::streamsize>(good_end));
+        if (!trunc) throw std::runtime_error("cannot rewrite '" + path + "'");
+    }
+}
+
 std::set<std::uint64_t> seeds_done(const std::string& out, const std::string& chart, const std::string& scenario,
                                    const std::string& faults, const std::string& strategy) {
     std::set<std::uint64_t> done;
-    std::ifstream in(out, std::ios::binary);
-    if (!in) return done;
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    std::size_t pos = 0, line_no = 0, good_end = 0;
-    while (pos < text.size()) {
-        const std::size_t nl = text.find('\n', pos);
-        ++line_no;
-        if (nl == std::string::npos) break; // cut short: dropped below
-        const std::string line = text.substr(pos, nl - pos);
-        pos = nl + 1;
-        if (line.empty()) {
-            good_end = pos;
-            continue;
-        }
-        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-        if (j.is_discarded() || !j.is_object() || !j.contains("seed") || !j.contains("chart") || !j["seed"].is_number_unsigned())
-            throw std::runtime_error(out + ":" + std::to_string(line_no) + ": not a mission record");
+    read_mission_lines(out, [&](const nlohmann::json& j, int) {
         if (j["chart"] == chart && j.value("scenario", std::string()) == scenario && j.value("faults", std::string()) == faults &&
             j.value("strategy", std::string()) == strategy) done.insert(j["seed"].get<std::uint64_t>());
-        good_end = pos;
-    }
-    if (good_end < text.size()) { // an interrupted last line: cut it away
-        std::ofstream trunc(out, std::ios::binary | std::ios::trunc);
-        trunc.write(text.data(), static_cast<std::streamsize>(good_end));
-        if (!trunc) throw std::runtime_error("cannot rewrite '" + out + "'");
-    }
+    });
     return done;
 }
 

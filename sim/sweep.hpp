@@ -33,6 +33,13 @@ struct SweepProgress {
     double elapsed_s = 0;
 };
 
+// Reads the JSON lines of `path` (nothing if there is no such file) and calls
+// visit(record, line number) for each. A line that is no mission record (an
+// object with an unsigned seed and a chart) throws std::runtime_error naming
+// path:line; a last line cut short (an interrupted write) is cut away from
+// the file. forager sweep and forager smc resume through it.
+void read_mission_lines(const std::string& path, const std::function<void(const nlohmann::json&, int)>& visit);
+
 // The seeds already in `out` for this chart and scenario. A last line cut
 // short (an interrupted write) is dropped from the file; any other line that
 // is not a mission record throws std::runtime_error naming file:line.

@@ -37,36 +37,17 @@ void keep_point(const nlohmann::json& j, const MissionSettings& s, int line,
 
 MissionLog::MissionLog(const std::string& path, const MissionSettings& s) : path_(path) {
     if (path.empty()) return;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return;
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    std::size_t pos = 0, good_end = 0;
-    int line_no = 0;
-    while (pos < text.size()) {
-        const std::size_t nl = text.find('\n', pos);
-        if (nl == std::string::npos) break; // cut short: cut away below
-        ++line_no;
-        const std::string line = text.substr(pos, nl - pos);
-        pos = good_end = nl + 1;
-        if (line.empty()) continue;
-        const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    sim::read_mission_lines(path, [&](const nlohmann::json& j, int line_no) {
         const auto where = path + ":" + std::to_string(line_no) + ": ";
-        if (j.is_discarded() || !j.is_object() || !j.contains("seed") || !j["seed"].is_number_unsigned() || !j.contains("failures"))
-            throw std::runtime_error(where + "not a mission record");
-        if (!same_study(j, s)) continue;
+        if (!j.contains("failures")) throw std::runtime_error(where + "not a mission record");
+        if (!same_study(j, s)) return;
         try {
             if (j.contains("smc")) keep_point(j, s, line_no, points_);
             else if (j.value("scenario", std::string()) == scenario_label(s)) seeds_.emplace(j["seed"].get<std::uint64_t>(), j);
         } catch (const nlohmann::json::exception& e) {
             throw std::runtime_error(where + "a bad smc member (" + e.what() + ")");
         }
-    }
-    if (good_end < text.size()) {
-        std::ofstream trunc(path, std::ios::binary | std::ios::trunc);
-        trunc.write(text.data(), static_cast<std::streamsize>(good_end));
-        if (!trunc) throw std::runtime_error("cannot rewrite '" + path + "'");
-    }
+    });
 }
 
 const nlohmann::json* MissionLog::seed_record(std::uint64_t seed) const {
