@@ -1,18 +1,20 @@
 // The requirements table (verify/requirements.cpp) and the expression reader
-// it and `forager mutate` share (verify/bool_expr.hpp).
+// it and `forager mutate` share (spec/bool_expr.hpp).
 #include <gtest/gtest.h>
 
 #include <set>
 #include <stdexcept>
 
 #include "statecharts/charts.hpp"
-#include "verify/bool_expr.hpp"
+#include "spec/bool_expr.hpp"
 #include "verify/checks.hpp"
 #include "verify/requirements.hpp"
-#include "verify/valuation_set.hpp"
+#include "spec/valuation_set.hpp"
 
 using namespace forager;
 using namespace forager::verify;
+using forager::spec::ValuationSet;
+using forager::spec::support_of;
 
 // Every guard the charts print reads back to its text, the same
 // predicates and the same function: a mutant's guard starts from exactly the

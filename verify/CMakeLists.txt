@@ -2,18 +2,15 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(forager_verify STATIC
-  bool_expr.cpp
   model.cpp
   explore.cpp
   trace.cpp
   checks.cpp
   report.cpp
-  invariants.cpp
   requirements.cpp
   table_chart.cpp
   mutate.cpp
-  valuation_set.cpp
   abstract_run.cpp
   promela.cpp)
 target_include_directories(forager_verify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forager_verify PUBLIC forager_core nlohmann_json::nlohmann_json PRIVATE Threads::Threads forager_warnings)
+target_link_libraries(forager_verify PUBLIC forager_core forager_spec nlohmann_json::nlohmann_json PRIVATE Threads::Threads forager_warnings)

@@ -4,7 +4,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "verify/invariants.hpp"
+#include "spec/invariants.hpp"
 
 namespace forager::verify {
 namespace {
@@ -34,19 +34,9 @@ struct Break {
 };
 
 Break find_break(const Env& e, Phase phase, Predicates v, const std::string& where) {
-    if (!sensors_agree(v)) return {"hive-is-near", "hive without near_hive in " + where};
-    if (e.batt && !v[Pred::batt_low]) return {"battery-latched", "batt_low cleared after it was seen, in " + where};
-    if (e.work && !v[Pred::work_over]) return {"work-until-rest", "work_over cleared before a rest ended, in " + where};
-    if (e.work_reset && v[Pred::work_over])
-        return {"work-until-rest", "work_over held on the tick the work clock restarted, in " + where};
-    const auto timer = timer_of(phase);
-    for (Pred t : kTimers)
-        if (v[t] && timer != t) return {"timers-own-phase", std::string(pred_name(t)) + " held in " + where};
-    for (Pred t : kTimers)
-        if (v[t] && e.fresh) return {"timers-start-false", std::string(pred_name(t)) + " held on the tick " + where + " was entered"};
-    if (timer && e.elapsed && !v[*timer])
-        return {"timers-monotone", std::string(pred_name(*timer)) + " went false again in " + where + " after it had elapsed"};
-    return {};
+    const Assumption* a = spec::first_broken(e, phase, v);
+    if (!a) return {};
+    return {a->name, a->what(e, phase, v, where)};
 }
 
 // One tick of the physical run, replayed through the chart and the environment model.
@@ -63,24 +53,18 @@ struct RunStep {
     bool on_model() const { return node >= 0 && broken.name.empty(); }
 };
 
-// Which invariants a replayed step breaks: the step as a one-edge graph.
-unsigned broken_invariants(const ChartFacts& f, Graph& scratch, const RunStep& s) {
-    scratch.nodes[0].leaf = s.from_leaf;
-    scratch.nodes[0].env = s.from_env;
-    scratch.nodes[1].leaf = s.to_leaf;
-    scratch.nodes[1].env = s.to_env;
-    const Edge e{0, 1, s.v, s.row};
+// Which invariants a replayed step breaks.
+unsigned broken_invariants(const ChartFacts& f, const RunStep& s) {
+    const spec::Step step{f.g, s.from_leaf, s.to_leaf, s.v, s.row, s.to_env.holding};
     unsigned bits = 0;
-    const auto& list = invariants();
+    const auto& list = spec::invariants();
     for (std::size_t i = 0; i < list.size(); ++i)
-        if (list[i].broken(f, scratch, e)) bits |= 1u << i;
+        if (list[i].broken(step)) bits |= 1u << i;
     return bits;
 }
 
 std::vector<RunStep> walk(const AbstractModel& m, Chart& chart, const std::vector<Predicates>& ticks, std::size_t last) {
     const ChartFacts& f = m.facts();
-    Graph scratch;
-    scratch.nodes.resize(2);
     chart.restart();
     std::vector<RunStep> run;
     run.reserve(last + 1);
@@ -96,7 +80,7 @@ std::vector<RunStep> walk(const AbstractModel& m, Chart& chart, const std::vecto
         s.row = chart.step(s.v);
         s.to_leaf = chart.active().leaf();
         s.to_env = env = next_env(env, before, f.phase(s.to_leaf), s.v, s.row >= 0);
-        s.invariants = broken_invariants(f, scratch, s);
+        s.invariants = broken_invariants(f, s);
         run.push_back(s);
     }
     return run;
@@ -169,7 +153,7 @@ std::string steps_words(std::size_t n) { return std::to_string(n) + (n == 1 ? " 
 // Invariant `name` broken by run[i]: chart-logic when the checker saw the same break
 // (on its graph: the BFS path to the step's node and its edge; off it: the report's
 // finding for the same row), else the world's broken assumption led the chart there.
-AbstractVerdict invariant_break(const AbstractModel& m, const std::vector<RunStep>& run, std::size_t i, const Invariant& inv) {
+AbstractVerdict invariant_break(const AbstractModel& m, const std::vector<RunStep>& run, std::size_t i, const spec::Invariant& inv) {
     const RunStep& s = run[i];
     const std::string words = std::string(inv.what) + ": " + step_words(m.facts(), s);
     AbstractVerdict out;
@@ -199,7 +183,7 @@ AbstractVerdict invariant_break(const AbstractModel& m, const std::vector<RunSte
 // Phase (a): an invariant that explains the property, broken within the window (the latest).
 bool invariant_verdict(const AbstractModel& m, const std::vector<RunStep>& run, Window w, const std::string& property,
                        AbstractVerdict& out) {
-    const auto& list = invariants();
+    const auto& list = spec::invariants();
     for (std::size_t i = w.hi + 1; i-- > w.lo;)
         for (std::size_t k = 0; k < list.size(); ++k)
             if ((run[i].invariants >> k & 1u) && explains(property, list[k].name)) {

@@ -7,7 +7,7 @@
 #include <map>
 #include <set>
 
-#include "verify/invariants.hpp"
+#include "spec/invariants.hpp"
 
 namespace forager::verify {
 namespace {
@@ -330,12 +330,12 @@ CheckResult livelock(const Ctx& c) {
 // --- invariants, on every explored step (the list: verify/invariants.cpp) ---
 std::vector<CheckResult> check_invariants(const Ctx& c) {
     std::vector<CheckResult> out;
-    for (const auto& inv : invariants()) {
+    for (const auto& inv : spec::invariants()) {
         CheckResult r{inv.name, inv.title, {}};
         std::set<int> rows; // one finding per row that breaks it (or per state when no row fired)
         for (std::size_t ei = 0; ei < c.g.edges.size(); ++ei) {
             const Edge& e = c.g.edges[ei];
-            if (!inv.broken(c.f, c.g, e)) continue;
+            if (!inv.broken(step_of(c.f.g, c.g, e))) continue;
             const int key = e.row >= 0 ? e.row : -1 - c.node(e.to).leaf;
             if (!rows.insert(key).second) continue;
             Finding f;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "spec/step.hpp"
 #include "verify/model.hpp"
 
 namespace forager::verify {
@@ -35,6 +36,14 @@ struct Graph {
 };
 
 Graph explore(const Chart& initial, const ChartFacts& facts);
+
+// An explored edge as the tick it stands for (spec/step.hpp): what the
+// invariants and the run-time monitors read.
+inline spec::Step step_of(const ChartGraph& chart, const Graph& g, const Edge& e) {
+    const Node& from = g.nodes[static_cast<std::size_t>(e.from)];
+    const Node& to = g.nodes[static_cast<std::size_t>(e.to)];
+    return {chart, from.leaf, to.leaf, e.v, e.row, to.env.holding};
+}
 
 // Every valuation (all 2^kPredCount), for the checks that look beyond admissible ones.
 inline constexpr unsigned kValuations = 1u << kPredCount;

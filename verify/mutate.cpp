@@ -8,13 +8,16 @@
 #include <thread>
 #include <utility>
 
-#include "verify/bool_expr.hpp"
+#include "spec/bool_expr.hpp"
+#include "spec/valuation_set.hpp"
 #include "verify/checks.hpp"
 #include "verify/explore.hpp"
 #include "verify/table_chart.hpp"
-#include "verify/valuation_set.hpp"
 
 namespace forager::verify {
+using spec::BoolExpr;
+using spec::parse_bool_expr;
+using spec::print;
 namespace {
 
 // --- the edited guards: every tree with one node replaced ---
@@ -111,8 +114,8 @@ std::string row_name(const ChartGraph& g, int r) {
 void set_guard(ChartGraph& g, int r, const BoolExpr& e) {
     RowInfo& row = g.rows[static_cast<std::size_t>(r)];
     row.guard = row.guard_expanded = print(e);
-    row.support = support_of(e);
-    const ValuationSet set(e);
+    row.support = spec::support_of(e);
+    const spec::ValuationSet set(e);
     auto table = std::make_shared<std::vector<bool>>(kValuations);
     for (unsigned v = 0; v < kValuations; ++v) (*table)[v] = set.contains(Predicates{static_cast<std::uint16_t>(v)});
     row.eval = GuardFn(std::move(table));

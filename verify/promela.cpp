@@ -6,7 +6,7 @@
 #include <regex>
 #include <sstream>
 
-#include "verify/invariants.hpp"
+#include "spec/invariants.hpp"
 #include "verify/requirements.hpp"
 #include "verify/model.hpp"
 
@@ -321,7 +321,7 @@ void Writer::conflict_asserts() {
 
 void Writer::invariant_asserts() {
     o << "    /* invariants */\n";
-    for (const Invariant& inv : invariants())
+    for (const spec::Invariant& inv : spec::invariants())
         o << "#ifdef " << promela_switch(inv.name) << "\n    assert(!(" << inv.promela << "));\n#endif\n";
 }
 

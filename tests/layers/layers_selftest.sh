@@ -5,7 +5,7 @@ set -euo pipefail
 check=$(cd "$(dirname "$0")" && pwd)/layers_test.sh
 tree=$(mktemp -d)
 trap 'rm -rf "$tree"' EXIT
-for d in src/core src/options src/cli src/ev3 statecharts stats verify sim falsify smc bench tests; do mkdir -p "$tree/$d"; done
+for d in src/core src/options src/cli src/ev3 statecharts stats spec verify sim falsify smc bench tests; do mkdir -p "$tree/$d"; done
 printf '#pragma once\n#include <vector>\n#include "core/params.hpp"\n#include "sim/world.hpp"\n' >"$tree/src/core/upward.hpp"
 printf '#include "../sim/world.hpp"\n' >"$tree/statecharts/climb.cpp"
 printf '#include "statecharts/charts.hpp"\n#include "sim/world.hpp"\n' >"$tree/sim/fine.cpp"

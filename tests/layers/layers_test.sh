@@ -14,18 +14,19 @@ src/core        core
 src/options     core options
 stats           stats
 statecharts     core statecharts
-verify          core verify
+spec            core spec
+verify          core spec verify
 sim             core statecharts stats sim
-falsify         core statecharts verify sim falsify
-smc             core statecharts stats sim falsify smc
-src/cli         core options statecharts verify stats sim falsify smc cli
-src/ev3         core options statecharts ev3
-bench           core options statecharts verify stats sim falsify smc ev3 bench
-tests           core options statecharts verify stats sim falsify smc cli ev3 tests
+falsify         core statecharts spec verify sim falsify
+smc             core statecharts stats spec sim falsify smc
+src/cli         core options statecharts spec verify stats sim falsify smc cli
+src/ev3         core options statecharts spec ev3
+bench           core options statecharts spec verify stats sim falsify smc ev3 bench
+tests           core options statecharts spec verify stats sim falsify smc cli ev3 tests
 '
 # An include's first component -> the folder it lives in.
 # "src/..." is no layer: include by layer (core/..., cli/...), never by path.
-declare -A home=([core]=src/core [options]=src/options [statecharts]=statecharts [verify]=verify
+declare -A home=([core]=src/core [options]=src/options [statecharts]=statecharts [spec]=spec [verify]=verify
                  [stats]=stats [sim]=sim [falsify]=falsify [smc]=smc [cli]=src/cli [ev3]=src/ev3 [bench]=bench [tests]=tests [src]=src)
 
 broken=0
@@ -52,7 +53,7 @@ while read -r folder allowed; do
     [ "$first" != "$target" ] || continue # a file beside this one, or a library's
     [ -n "${home[$first]:-}" ] || continue # a third-party header (boost/..., box2d/...)
     if [[ " $allowed " != *" $first "* ]]; then
-      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts | stats < verify | sim < falsify < smc < cli | ev3 | bench (docs/architecture.md)"
+      echo "$file:$line: #include \"$target\": $folder may include only {${allowed// /, }}, not $first (${home[$first]}): the layers run core < options | statecharts | stats | spec < verify | sim < falsify < smc < cli | ev3 | bench (docs/architecture.md)"
       broken=1
     fi
   done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include' --include='*.hpp' --include='*.cpp' --include='*.h' "$folder" || true)

@@ -1,9 +1,9 @@
-#include "verify/valuation_set.hpp"
+#include "spec/valuation_set.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace forager::verify {
+namespace forager::spec {
 namespace {
 
 constexpr std::size_t kWords = (std::size_t{1} << kPredCount) / 64;
@@ -61,4 +61,4 @@ std::uint16_t support_of(const BoolExpr& e) {
     return s;
 }
 
-} // namespace forager::verify
+} // namespace forager::spec

@@ -1,37 +1,32 @@
-#include "verify/invariants.hpp"
+#include "spec/invariants.hpp"
 
-namespace forager::verify {
+namespace forager::spec {
 namespace {
 
-const Node& node(const Graph& g, int n) { return g.nodes[static_cast<std::size_t>(n)]; }
-Phase phase_at(const ChartFacts& f, const Graph& g, int n) { return f.phase(node(g, n).leaf); }
+bool wanders_holding(const Step& s) { return s.phase_after() == Phase::Wander && s.holding; }
 
-bool wanders_holding(const ChartFacts& f, const Graph& g, const Edge& e) {
-    return phase_at(f, g, e.to) == Phase::Wander && node(g, e.to).env.holding;
+bool battery_low_not_home(const Step& s) {
+    const auto advanced = s.g.states[static_cast<std::size_t>(s.after)].advanced;
+    return s.v[Pred::batt_low] && advanced != AdvancedBehavior::BatteryLow && !heads_home(s.g, s.after);
 }
 
-bool battery_low_not_home(const ChartFacts& f, const Graph& g, const Edge& e) {
-    const int leaf = node(g, e.to).leaf;
-    return e.v[Pred::batt_low] && f.advanced(leaf) != AdvancedBehavior::BatteryLow && !f.heads_home[static_cast<std::size_t>(leaf)];
+bool releases_away(const Step& s) {
+    return s.row >= 0 && s.phase_after() == Phase::Release && s.phase_before() != Phase::Release && s.v[Pred::obj] &&
+           !s.v[Pred::hive];
 }
 
-bool releases_away(const ChartFacts& f, const Graph& g, const Edge& e) {
-    return e.row >= 0 && phase_at(f, g, e.to) == Phase::Release && phase_at(f, g, e.from) != Phase::Release &&
-           e.v[Pred::obj] && !e.v[Pred::hive];
-}
-
-bool rests_away(const ChartFacts& f, const Graph& g, const Edge& e) {
-    return e.row >= 0 && phase_at(f, g, e.to) == Phase::Rest && phase_at(f, g, e.from) != Phase::Rest && !e.v[Pred::hive];
+bool rests_away(const Step& s) {
+    return s.row >= 0 && s.phase_after() == Phase::Rest && s.phase_before() != Phase::Rest && !s.v[Pred::hive];
 }
 
 // The row that fired would not have fired without the edge.
-bool backoff_restarted_by_edge(const ChartFacts& f, const Graph& g, const Edge& e) {
+bool backoff_restarted_by_edge(const Step& s) {
     const auto backing = [](Phase p) { return p == Phase::Backoff || p == Phase::Reverse; };
-    if (e.row < 0 || !backing(phase_at(f, g, e.from)) || !backing(phase_at(f, g, e.to))) return false;
-    const auto& row = f.g.rows[static_cast<std::size_t>(e.row)];
-    Predicates without = e.v;
+    if (s.row < 0 || !backing(s.phase_before()) || !backing(s.phase_after())) return false;
+    const auto& row = s.g.rows[static_cast<std::size_t>(s.row)];
+    Predicates without = s.v;
     without.set(Pred::edge, false);
-    return e.v[Pred::edge] && !row.eval(without);
+    return s.v[Pred::edge] && !row.eval(without);
 }
 
 } // namespace
@@ -56,4 +51,4 @@ const std::vector<Invariant>& invariants() {
     return list;
 }
 
-} // namespace forager::verify
+} // namespace forager::spec

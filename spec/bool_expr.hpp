@@ -3,7 +3,7 @@
 // guards in (!, &&, ||, parentheses, true, false). One grammar serves three
 // vocabularies: a row's guard (ChartGraph's guard_expanded, which `forager
 // mutate` edits), a requirement's condition (predicate names) and a
-// requirement's scope and response (state paths, verify/requirements.hpp).
+// requirement's scope and response (state paths, spec/requirements.hpp).
 // The caller says what an atom means.
 #include <cstdint>
 #include <functional>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace forager::verify {
+namespace forager::spec {
 
 struct BoolExpr {
     enum class Op : std::uint8_t { atom, constant, negation, conjunction, disjunction };
@@ -53,4 +53,4 @@ bool eval(const BoolExpr& e, const F& atom_value) {
 // Every atom, in order of appearance (repeats kept).
 std::vector<std::string> atoms(const BoolExpr& e);
 
-} // namespace forager::verify
+} // namespace forager::spec

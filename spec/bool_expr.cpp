@@ -1,9 +1,9 @@
-#include "verify/bool_expr.hpp"
+#include "spec/bool_expr.hpp"
 
 #include <cctype>
 #include <stdexcept>
 
-namespace forager::verify {
+namespace forager::spec {
 namespace {
 
 bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '@' || c == '-'; }
@@ -136,4 +136,4 @@ std::vector<std::string> atoms(const BoolExpr& e) {
     return out;
 }
 
-} // namespace forager::verify
+} // namespace forager::spec

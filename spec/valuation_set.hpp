@@ -1,5 +1,5 @@
 #pragma once
-// A predicate expression (verify/bool_expr.hpp over core's predicate names)
+// A predicate expression (spec/bool_expr.hpp over core's predicate names)
 // as the set of valuations where it holds: 2^16 bits, built with one word
 // operation per 64 valuations, read with one bit test. What a mutant's guard
 // and a requirement's condition are evaluated through.
@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "core/predicates.hpp"
-#include "verify/bool_expr.hpp"
+#include "spec/bool_expr.hpp"
 
-namespace forager::verify {
+namespace forager::spec {
 
 class ValuationSet {
 public:
@@ -28,4 +28,4 @@ private:
 // The predicates an expression names.
 std::uint16_t support_of(const BoolExpr& e);
 
-} // namespace forager::verify
+} // namespace forager::spec
