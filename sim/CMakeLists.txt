@@ -24,6 +24,7 @@ add_library(forager_sim STATIC
   parts/odometry.cpp
   parts/deliveries.cpp
   parts/row_coverage.cpp
+  parts/assurance.cpp
   monitors/escaped.cpp
   monitors/battery_stop.cpp
   monitors/recollected.cpp
@@ -57,7 +58,7 @@ add_custom_command(
 target_include_directories(forager_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forager_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(forager_sim PUBLIC forager_stats forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json Threads::Threads PRIVATE forager_warnings)
+target_link_libraries(forager_sim PUBLIC forager_stats forager_spec forager_scenario forager_charts forager_core box2d::box2d nlohmann_json::nlohmann_json Threads::Threads PRIVATE forager_warnings)
 
 # libFuzzer over the scenario parser: a clang tree of its own (tests/fuzz/).
 option(FORAGER_FUZZ "build tests/fuzz/scenario_fuzz (clang, libFuzzer + ASan)" OFF)

@@ -16,6 +16,7 @@
 #include "sim/parts/deliveries.hpp"
 #include "sim/parts/faults.hpp"
 #include "sim/parts/odometry.hpp"
+#include "sim/parts/assurance.hpp"
 #include "sim/parts/predicate_log.hpp"
 #include "sim/parts/recorder.hpp"
 #include "sim/parts/row_coverage.hpp"
@@ -60,11 +61,15 @@ using Parts = std::vector<std::unique_ptr<MissionPart>>;
 // The monitors that keep margins but report no failure of the paper's kinds
 // come last, so those kinds keep their order.
 Parts make_parts(const Arena& arena, const RobotSpec& robot, const MissionOptions& opt, const World& world,
-                 std::size_t rows, MissionResult& res) {
+                 const Controller& controller, MissionResult& res) {
+    const std::size_t rows = controller.chart().graph().rows.size();
     Parts parts;
     parts.push_back(std::make_unique<Odometry>(arena.robot_start, opt.control_dt));
     parts.push_back(std::make_unique<Recorder>(arena, opt.record_every_s, res));
-    parts.push_back(std::make_unique<TraceWriter>(opt.trace_csv));
+    auto assurance = std::make_unique<Assurance>(controller, opt.control_dt);
+    const Assurance& monitors = *assurance;
+    parts.push_back(std::move(assurance)); // before the trace, which writes what it saw this tick
+    parts.push_back(std::make_unique<TraceWriter>(opt.trace_csv, monitors));
     parts.push_back(std::make_unique<WorkCycles>());
     parts.push_back(std::make_unique<RowCoverage>(rows, res));
     parts.push_back(std::make_unique<PredicateLog>(opt.keep_predicates));
@@ -93,7 +98,7 @@ MissionResult run_mission(const Arena& arena, const Params& params, const RobotS
     res.chart = opt.chart;
     res.seed = params.seed;
     for (const auto& name : property_names()) res.margins.push_back({name, 1, 0, 0, 0, 0, ""});
-    const Parts parts = make_parts(arena, robot, opt, world, controller.chart().graph().rows.size(), res);
+    const Parts parts = make_parts(arena, robot, opt, world, controller, res);
 
     // Control ticks and physics steps interleave on one clock until time is
     // up, the robot has left the area or every object is home.

@@ -79,6 +79,15 @@ struct FailureKind {
 };
 const std::vector<FailureKind>& failure_kinds();
 
+// A run-time monitor's first violation (sim/parts/assurance.hpp).
+struct Broken {
+    std::string monitor; // "object-kept", "inv.rest-at-home", "search.avoid-edge"
+    std::string kind;    // "assumption", "invariant", "requirement"
+    double t = 0;        // when (s)
+    double x = 0, y = 0; // where the robot was (dm)
+    std::string what;    // one line
+};
+
 struct MissionResult {
     std::string chart;
     std::uint64_t seed = 0;
@@ -96,6 +105,7 @@ struct MissionResult {
     std::vector<Margin> margins;        // one per property, property_names() order
     std::vector<int> rows_fired;        // per chart row (ChartGraph::rows index): control ticks on which it fired
     std::vector<Predicates> predicates; // per control tick, when MissionOptions::keep_predicates (the checker's replay)
+    std::vector<Broken> broken;         // each run-time monitor's first violation, in the order they happened
     bool has(const std::string& kind) const;
     const Margin* margin(const std::string& property) const; // nullptr if unknown
 };

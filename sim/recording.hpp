@@ -28,8 +28,13 @@ struct Frame {
 struct Event {
     double t = 0;
     double x = 0, y = 0;
-    std::string kind; // grasp, release, or a failure kind
+    std::string kind; // grasp, release, a failure kind, or monitor_event(name)
 };
+
+// A run-time monitor's violation as a recording's event kind: "monitor
+// object-kept" (the replay page marks these apart from failures).
+inline std::string monitor_event(const std::string& monitor) { return "monitor " + monitor; }
+inline bool is_monitor_event(const std::string& kind) { return kind.rfind("monitor ", 0) == 0 || kind == "fallback"; }
 
 struct Recording {
     bool has_arena = true;

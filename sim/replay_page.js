@@ -63,7 +63,7 @@ function extendTrail(k) {
 function objectAt(o, k) { let lo = 0, hi = o.f.length - 1; while (lo < hi) { const m = (lo + hi + 1) >> 1; if (o.f[m] <= k) lo = m; else hi = m - 1; } return lo; }
 function drawArena(k) {
   drawFloor(); extendTrail(k); cx.drawImage(trail, 0, 0);
-  for (const e of D.events) if (e[0] <= F.t[k] && !NOT_FAILURES.includes(e[1])) {
+  for (const e of D.events) if (e[0] <= F.t[k] && !NOT_FAILURES.includes(e[1]) && !isMonitor(e[1])) {
     cx.strokeStyle = '#c00'; cx.lineWidth = 2; const x = px(e[2]), y = py(e[3]);
     cx.beginPath(); cx.moveTo(x - 5, y - 5); cx.lineTo(x + 5, y + 5); cx.moveTo(x + 5, y - 5); cx.lineTo(x - 5, y + 5); cx.stroke();
   }
@@ -106,7 +106,9 @@ function drawBand() {
   }
   if (D.cycle >= 0) { const sp = document.createElement('span'); sp.textContent = `cycle: from ${fmtT(F.t[D.cycle])} the steps repeat forever`; sp.style.color = '#ff7f0e'; lg.appendChild(sp); }
 }
-const NOT_FAILURES = ['grasp', 'release', 'rest']; // events of the job; every other kind is a failure
+const NOT_FAILURES = ['grasp', 'release', 'rest']; // events of the job; every other kind is a failure ...
+// ... but a run-time monitor's violation (docs/assurance.md) and the brick's switch to its fallback
+const isMonitor = kind => kind.startsWith('monitor ') || kind === 'fallback';
 // Identical kinds close together become one label "kind ×n"; labels go into the
 // first lane where they overlap nothing, so none covers another.
 function layOutMarks() {
@@ -120,7 +122,7 @@ function layOutMarks() {
   groups.sort((a, b) => a.x - b.x);
   for (const g of groups) {
     const m = document.createElement('span');
-    m.className = 'mark ' + (NOT_FAILURES.includes(g.kind) ? g.kind : 'fail');
+    m.className = 'mark ' + (NOT_FAILURES.includes(g.kind) ? g.kind : isMonitor(g.kind) ? 'monitor' : 'fail');
     m.textContent = g.kind + (g.n > 1 ? ' ×' + g.n : ''); m.title = `${g.kind} at ${fmtT(g.t)}` + (g.n > 1 ? ` (${g.n} nearby)` : '');
     m.onclick = () => { pause(); draw(frameAt(g.t)); };
     marks.appendChild(m);

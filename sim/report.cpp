@@ -37,6 +37,13 @@ std::string format_report(const MissionResult& r) {
         o << buf;
         if (!f.why.empty()) o << " [" << f.why << "]";
     }
+    o << "\nrun-time monitors (docs/assurance.md): ";
+    if (r.broken.empty()) o << "none fired";
+    for (std::size_t i = 0; i < r.broken.size(); ++i) {
+        const auto& b = r.broken[i];
+        std::snprintf(buf, sizeof buf, "%s%s (%s) at %.2f s", i ? "; " : "", b.monitor.c_str(), b.kind.c_str(), b.t);
+        o << buf << ": " << b.what;
+    }
     o << "\nmargins:";
     for (const auto& m : r.margins) {
         std::snprintf(buf, sizeof buf, " %s=%.3f", m.property.c_str(), m.value);
@@ -51,12 +58,14 @@ std::string format_report(const MissionResult& r) {
 nlohmann::json report_json(const MissionResult& r) {
     nlohmann::json failures = nlohmann::json::array();
     for (const auto& f : r.failures) failures.push_back({{"kind", f.kind}, {"t", f.t}, {"x_dm", f.x}, {"y_dm", f.y}, {"why", f.why}});
+    nlohmann::json broken = nlohmann::json::array();
+    for (const auto& b : r.broken) broken.push_back({{"monitor", b.monitor}, {"kind", b.kind}, {"t", b.t}, {"what", b.what}});
     nlohmann::json margins = nlohmann::json::object();
     for (const auto& m : r.margins) margins[m.property] = m.value;
     return {{"margins", margins}, {"rows", r.rows_fired}, {"chart", r.chart},         {"seed", r.seed},           {"collection_s", r.collection_s},
             {"delivered", r.delivered}, {"objects", r.objects},     {"work_cycles", r.work_cycles},
             {"rests", r.rests},         {"distance_dm", r.distance_dm}, {"time_in_s", r.time_in},
-            {"failures", failures},     {"sim_s", r.sim_s},         {"wall_s", r.wall_s}};
+            {"failures", failures},     {"broken", broken},         {"sim_s", r.sim_s},         {"wall_s", r.wall_s}};
 }
 
 } // namespace forager::sim

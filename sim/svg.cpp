@@ -82,7 +82,9 @@ void svg_objects_at_end(std::ostringstream& o, const Canvas& c, const Recording&
           << "\" r=\"" << num(a.object_radius * kScale) << "\" fill=\"#ff7f0e\" stroke=\"#a04000\"/>\n";
 }
 
-// Grasps as dots, releases as squares, anything else (a failure) as a red cross with its name.
+// Grasps as dots, releases as squares, a run-time monitor's violation as a
+// small purple diamond (named on hover: the replay page lists them), anything
+// else (a failure) as a red cross with its name.
 void svg_events(std::ostringstream& o, const Canvas& c, const Recording& rec) {
     for (const Event& e : rec.events) {
         const double x = c.px(e.x), y = c.py(e.y);
@@ -92,6 +94,9 @@ void svg_events(std::ostringstream& o, const Canvas& c, const Recording& rec) {
         } else if (e.kind == "release") {
             o << "<rect x=\"" << num(x - 4) << "\" y=\"" << num(y - 4) << "\" width=\"8\" height=\"8\" fill=\"#d62728\" stroke=\"black\"><title>release at "
               << num(e.t) << " s</title></rect>\n";
+        } else if (is_monitor_event(e.kind)) {
+            o << "<path d=\"M" << num(x) << " " << num(y - 5) << " l5 5 l-5 5 l-5 -5 z\" fill=\"#7b2fbe\"><title>" << e.kind << " at "
+              << num(e.t) << " s</title></path>\n";
         } else {
             o << "<g stroke=\"red\" stroke-width=\"3\"><line x1=\"" << num(x - 7) << "\" y1=\"" << num(y - 7) << "\" x2=\"" << num(x + 7)
               << "\" y2=\"" << num(y + 7) << "\"/><line x1=\"" << num(x - 7) << "\" y1=\"" << num(y + 7) << "\" x2=\"" << num(x + 7)

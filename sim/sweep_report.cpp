@@ -1,5 +1,7 @@
 #include "sim/sweep_report.hpp"
 
+#include "spec/environment.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/report.hpp"
+#include "spec/environment.hpp"
 #include "statecharts/charts.hpp"
 #include "stats/binomial.hpp"
 
@@ -64,6 +67,26 @@ void count_rows(SweepGroup& g, const nlohmann::json& rows) {
 } // namespace
 
 namespace {
+// A mission's run-time monitors (its line's "broken": each monitor's first violation).
+void count_broken(SweepGroup& g, const nlohmann::json& broken, bool complete) {
+    if (!broken.is_array()) throw nlohmann::json::type_error::create(302, "broken is not an array", &broken);
+    ++g.monitored;
+    g.monitored_complete += complete;
+    bool assumptions_held = true;
+    std::set<std::string> seen;
+    for (const auto& b : broken) {
+        const std::string monitor = b.at("monitor").get<std::string>(), kind = b.at("kind").get<std::string>();
+        if (!seen.insert(monitor).second) continue;
+        MonitorTally& t = g.monitors[monitor];
+        t.kind = kind;
+        ++t.broken;
+        t.broken_complete += complete;
+        assumptions_held = assumptions_held && kind != "assumption";
+    }
+    g.all_held += assumptions_held;
+    g.all_held_complete += assumptions_held && complete;
+}
+
 std::string name_of(const SweepGroup& g) {
     return g.chart + (g.scenario.empty() ? "" : " / " + g.scenario) + (g.strategy.empty() ? "" : " {" + g.strategy + "}") +
            (g.faults.empty() ? "" : " [" + g.faults + "]");
@@ -88,6 +111,7 @@ void count_line(SweepGroup& g, const nlohmann::json& j) {
     if (!failed) ++g.complete;
     for (const auto& t : j["collection_s"]) g.collection_s.push_back(t.get<double>());
     if (j.contains("rows")) count_rows(g, j["rows"]);
+    if (j.contains("broken")) count_broken(g, j["broken"], !failed);
 }
 
 // The line's group, made when it is the first of it.
@@ -99,7 +123,7 @@ SweepGroup& group_of(std::vector<SweepGroup>& groups, const nlohmann::json& j) {
     auto g = std::find_if(groups.begin(), groups.end(), [&](const SweepGroup& x) {
         return x.chart == chart && x.scenario == scenario && x.faults == faults && x.strategy == strategy;
     });
-    if (g == groups.end()) g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, {}, 0, {}});
+    if (g == groups.end()) g = groups.insert(groups.end(), SweepGroup{chart, scenario, faults, strategy, 0, 0, 0, 0, {}, {}, {}, 0, {}, 0, 0, 0, 0, {}});
     return *g;
 }
 
@@ -256,6 +280,76 @@ std::string format_goal_table(const std::vector<SweepGroup>& groups) {
         o << "| " << name_of(g) << " | " << g.missions << " | " << rate(g.delivered, g.objects) << " | "
           << rate(g.complete, g.missions) << " | " << time << " | " << rate(missions_with(g, "escaped"), g.missions) << " | "
           << rate(missions_with(g, "stuck"), g.missions) << " | " << rate(count("lost"), g.objects) << " | " << recol << " |\n";
+    }
+    return o.str();
+}
+
+namespace {
+// One row of the assurance table: what held, in how many missions, and how they ended.
+struct AssuranceRow {
+    std::string name;
+    int held = 0, held_complete = 0, broken = 0, broken_complete = 0;
+};
+
+// The assumptions the checker relies on that have a monitor, every one of
+// them together, in assumptions() order; then the invariants and
+// requirements some mission broke.
+std::vector<AssuranceRow> assurance_rows(const SweepGroup& g, std::vector<AssuranceRow>& chart_own) {
+    std::vector<AssuranceRow> rows;
+    for (const auto& a : spec::assumptions()) {
+        if (std::string(a.name) == "sensors-free") continue; // constrains nothing: no monitor
+        const auto it = g.monitors.find(a.name);
+        const MonitorTally t = it == g.monitors.end() ? MonitorTally{} : it->second;
+        rows.push_back({a.name, g.monitored - t.broken, g.monitored_complete - t.broken_complete, t.broken, t.broken_complete});
+    }
+    rows.push_back({"every assumption", g.all_held, g.all_held_complete, g.monitored - g.all_held,
+                    g.monitored_complete - g.all_held_complete});
+    for (const auto& [name, t] : g.monitors)
+        if (t.kind != "assumption")
+            chart_own.push_back({name, g.monitored - t.broken, g.monitored_complete - t.broken_complete, t.broken, t.broken_complete});
+    return rows;
+}
+
+std::string complete_of(int complete, int n) { return n == 0 ? std::string("-") : rate(complete, n); }
+} // namespace
+
+std::string format_assurance(const std::vector<SweepGroup>& groups) {
+    std::ostringstream o;
+    char buf[256];
+    for (const auto& g : groups) {
+        o << name_of(g) << ": run-time monitors over " << g.monitored << " of " << g.missions << " missions (docs/assurance.md)\n";
+        if (g.monitored == 0) continue;
+        std::vector<AssuranceRow> own;
+        const auto rows = assurance_rows(g, own);
+        std::snprintf(buf, sizeof buf, "  %-18s %-24s %-28s %s\n", "assumption", "held throughout", "of those, complete",
+                      "when broken, complete");
+        o << buf;
+        for (const auto& r : rows) {
+            std::snprintf(buf, sizeof buf, "  %-18s %-24s %-28s %s\n", r.name.c_str(), rate(r.held, g.monitored).c_str(),
+                          complete_of(r.held_complete, r.held).c_str(), complete_of(r.broken_complete, r.broken).c_str());
+            o << buf;
+        }
+        o << "  the chart's own invariants and requirements broken:";
+        if (own.empty()) o << " none";
+        for (const auto& r : own) o << " " << r.name << " in " << rate(r.broken, g.monitored) << ";";
+        o << "\n";
+    }
+    return o.str();
+}
+
+std::string format_assurance_markdown(const std::vector<SweepGroup>& groups) {
+    std::ostringstream o;
+    o << "| chart / scenario | missions | assumption | held throughout | of those, complete | when broken, complete |\n";
+    o << "|---|---|---|---|---|---|\n";
+    for (const auto& g : groups) {
+        if (g.monitored == 0) continue;
+        std::vector<AssuranceRow> own;
+        for (const auto& r : assurance_rows(g, own))
+            o << "| " << name_of(g) << " | " << g.monitored << " | " << r.name << " | " << rate(r.held, g.monitored) << " | "
+              << complete_of(r.held_complete, r.held) << " | " << complete_of(r.broken_complete, r.broken) << " |\n";
+        for (const auto& r : own)
+            o << "| " << name_of(g) << " | " << g.monitored << " | (chart) " << r.name << " | " << rate(r.held, g.monitored)
+              << " | " << complete_of(r.held_complete, r.held) << " | " << complete_of(r.broken_complete, r.broken) << " |\n";
     }
     return o.str();
 }

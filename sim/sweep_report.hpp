@@ -9,6 +9,13 @@
 
 namespace forager::sim {
 
+// One run-time monitor over a group's missions (docs/assurance.md).
+struct MonitorTally {
+    std::string kind;          // "assumption", "invariant", "requirement"
+    int broken = 0;            // missions in which it fired
+    int broken_complete = 0;   // ... that were complete all the same
+};
+
 struct SweepGroup {
     std::string chart, scenario, faults, strategy;
     int missions = 0;
@@ -19,6 +26,11 @@ struct SweepGroup {
     std::vector<double> collection_s;         // every delivered object's time
     int missions_with_rows = 0;               // missions whose line has per-row counts ("rows")
     std::vector<int> missions_fired;          // per chart row (ChartGraph::rows index): missions in which it fired
+    // Run-time monitors, over the missions whose line has "broken" (forager
+    // sweep since the monitors came): how many, how many complete, how many
+    // with every assumption held throughout (and complete), each monitor that fired.
+    int monitored = 0, monitored_complete = 0, all_held = 0, all_held_complete = 0;
+    std::map<std::string, MonitorTally> monitors;
 };
 
 struct Stats {
@@ -46,6 +58,14 @@ std::string format_sweeps_markdown(const std::vector<SweepGroup>& groups);
 // every rate with Wilson's 95% interval (objects of one mission are not
 // independent: their interval is narrower than it should be).
 std::string format_goal_table(const std::vector<SweepGroup>& groups);
+// Per group, the run-time monitors (docs/assurance.md): for each assumption
+// the checker relies on, the share of missions in which it held throughout
+// and how many of those were complete, beside how many were complete when it
+// broke; every assumption together; then the chart's own invariants and
+// requirements that a mission broke. Every rate with Wilson's 95% interval.
+std::string format_assurance(const std::vector<SweepGroup>& groups);
+// The same as one Markdown table.
+std::string format_assurance_markdown(const std::vector<SweepGroup>& groups);
 // Per group: a box plot of per-object times (whiskers at p10/p90) beside the
 // paper's nine, and bars of the share of missions with each failure.
 std::string format_sweeps_svg(const std::vector<SweepGroup>& groups);

@@ -61,8 +61,10 @@ Recording recording_from_trace(const std::string& csv_path, Chart& chart) {
     std::ifstream in(csv_path);
     if (!in) throw std::runtime_error(csv_path + ": cannot open");
     std::string line;
-    if (!std::getline(in, line) || line + "\n" != trace_csv_header())
+    if (!std::getline(in, line) || (line + "\n" != trace_csv_header() && line + "\n" != trace_csv_header_without_monitors()))
         throw std::runtime_error(csv_path + ":1: not a forager trace (header differs)");
+    const std::size_t columns = line + "\n" == trace_csv_header() ? 15 : 14;
+    bool fallen_back = false; // forager-ev3 switched to its fallback: the states are the fallback's from here
     Recording rec;
     rec.has_arena = false;
     rec.title = "forager replay " + csv_path;
@@ -70,7 +72,8 @@ Recording recording_from_trace(const std::string& csv_path, Chart& chart) {
     for (int line_no = 2; std::getline(in, line); ++line_no) {
         const std::string where = csv_path + ":" + std::to_string(line_no) + ": ";
         const std::vector<std::string> c = fields(line);
-        if (c.size() != 14) throw std::runtime_error(where + "expected 14 fields, found " + std::to_string(c.size()));
+        if (c.size() != columns)
+            throw std::runtime_error(where + "expected " + std::to_string(columns) + " fields, found " + std::to_string(c.size()));
         Frame f;
         try {
             f = frame_of(c);
@@ -80,13 +83,25 @@ Recording recording_from_trace(const std::string& csv_path, Chart& chart) {
         } catch (const std::runtime_error& e) {
             throw std::runtime_error(where + e.what());
         }
-        // The chart fed this tick's predicates must land where the trace did.
-        const int row = chart.step(f.predicates);
-        f.fired = row >= 0;
-        f.row = row >= 0 ? row : (rec.frames.empty() ? -1 : rec.frames.back().row);
-        if (chart.active_path() != c[10])
+        // The chart fed this tick's predicates must land where the trace did
+        // (until the brick switched to its fallback, whose state it records).
+        if (!fallen_back) {
+            const int row = chart.step(f.predicates);
+            f.fired = row >= 0;
+            f.row = row >= 0 ? row : (rec.frames.empty() ? -1 : rec.frames.back().row);
+        } else {
+            f.row = rec.frames.back().row;
+        }
+        if (!fallen_back && chart.active_path() != c[10])
             throw std::runtime_error(where + "chart '" + chart.graph().name + "' reaches " + chart.active_path() + ", the trace has " +
                                      c[10] + " (recorded with another chart? try --chart)");
+        if (columns == 15) {
+            std::stringstream names(c[14]);
+            for (std::string name; names >> name;) {
+                if (name == "fallback") fallen_back = true;
+                rec.events.push_back({f.t, f.x, f.y, name == "fallback" ? std::string("fallback") : monitor_event(name)});
+            }
+        }
         f.state = rec.state_index(c[10]);
         rec.frames.push_back(f);
     }

@@ -7,6 +7,7 @@ add_library(forager_spec STATIC
   valuation_set.cpp
   environment.cpp
   invariants.cpp
-  requirements.cpp)
+  requirements.cpp
+  monitors.cpp)
 target_include_directories(forager_spec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forager_spec PUBLIC forager_core PRIVATE forager_warnings)

@@ -314,6 +314,9 @@ std::string formal_meaning(const Requirement& r) {
 }
 
 const char* not_applicable(const Requirement& r, const std::string& chart) {
+    // The run-time fallback forages not at all: no rule of the paper's applies,
+    // and its checks (stopped for good, nothing reachable else) are the generic ones.
+    if (chart == "safe-stop") return "the fallback of docs/assurance.md does not forage: it stops, for good";
     for (const auto& n : r.not_for)
         if (chart == n.chart) return n.reason;
     return nullptr;

@@ -22,10 +22,14 @@ ValuationSet ValuationSet::of(const BoolExpr& e) {
     ValuationSet s;
     switch (e.op) {
     case BoolExpr::Op::atom: {
+        // Word i holds valuations 64i .. 64i + 63: a predicate of the six low
+        // bits is one pattern in every word, a higher one all or nothing.
         const std::uint16_t b = bit(pred_named(e.atom));
-        s.words_.assign(kWords, 0);
-        for (unsigned v = 0; v < (1u << kPredCount); ++v)
-            if (v & b) s.words_[v / 64] |= std::uint64_t{1} << (v % 64);
+        std::uint64_t low = 0;
+        for (unsigned j = 0; j < 64; ++j)
+            if (j & b) low |= std::uint64_t{1} << j;
+        s.words_.resize(kWords);
+        for (std::size_t i = 0; i < kWords; ++i) s.words_[i] = b < 64 ? low : ((i * 64) & b) ? ~std::uint64_t{0} : 0;
         return s;
     }
     case BoolExpr::Op::constant: s.words_.assign(kWords, e.value ? ~std::uint64_t{0} : 0); return s;

@@ -5,6 +5,7 @@ add_library(forager_charts STATIC
   fixed_chart.cpp
   fixed_v1_chart.cpp
   fixed_v2_chart.cpp
+  safe_stop_chart.cpp
   dot.cpp
   scxml.cpp
   mermaid.cpp)

@@ -22,5 +22,8 @@ std::unique_ptr<Chart> make_fixed_chart(ExitMode exit);
 std::unique_ptr<Chart> make_fixed_v1_chart(ExitMode exit);
 // fixed before changes 24-26: the robot with one floor sensor and no odometry.
 std::unique_ptr<Chart> make_fixed_v2_chart(ExitMode exit);
+// The run-time fallback (docs/assurance.md): stopped at once, for good. It has
+// no way out of home, so it is the same chart for either ExitMode.
+std::unique_ptr<Chart> make_safe_stop_chart();
 
 } // namespace forager

@@ -27,6 +27,13 @@ target_compile_definitions(forager_tests PRIVATE FORAGER_BIN="$<TARGET_FILE:fora
 add_dependencies(forager_tests forager)
 gtest_discover_tests(forager_tests DISCOVERY_TIMEOUT 60)
 
+# The run-time monitors (spec/monitors.hpp) against the checker they are made
+# from, and each assumption's monitor on runs that break and keep it.
+add_executable(forager_spec_tests spec/monitors_test.cpp spec/bounded_monitors_test.cpp)
+target_include_directories(forager_spec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(forager_spec_tests PRIVATE forager_mutants forager_verify forager_charts forager_spec GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_spec_tests DISCOVERY_TIMEOUT 60)
+
 # forager mutate: the operators and equivalence everywhere; the whole run on
 # fixed (about 20 s on two cores in a Release build) in Release builds only.
 add_executable(forager_mutate_tests mutate_test.cpp)

@@ -242,6 +242,6 @@ TEST(Charts, UnknownNameIsRefusedWithTheKnownOnes) {
         make_chart("nope");
         FAIL();
     } catch (const std::invalid_argument& e) {
-        EXPECT_STREQ(e.what(), "unknown chart 'nope' (known: paper, fixed, fixed-v2, fixed-v1)");
+        EXPECT_STREQ(e.what(), "unknown chart 'nope' (known: paper, fixed, fixed-v2, fixed-v1, safe-stop)");
     }
 }

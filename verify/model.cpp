@@ -10,10 +10,7 @@ ChartFacts::ChartFacts(const ChartGraph& graph) : g(graph) {
     entry_leaf.assign(n, -1);
     for (std::size_t s = 1; s < n; ++s) {
         heads_home[s] = spec::heads_home(g, static_cast<int>(s));
-        int leaf = static_cast<int>(s);
-        while (g.states[static_cast<std::size_t>(leaf)].composite)
-            leaf = g.states[static_cast<std::size_t>(leaf)].initial_child;
-        entry_leaf[s] = leaf;
+        entry_leaf[s] = spec::entry_leaf(g, static_cast<int>(s));
     }
     rows_by_level.assign(n, {});
     for (std::size_t leaf = 1; leaf < n; ++leaf) {
@@ -28,16 +25,7 @@ ChartFacts::ChartFacts(const ChartGraph& graph) : g(graph) {
         }
     }
     progress.assign(g.rows.size(), false);
-    for (std::size_t r = 0; r < g.rows.size(); ++r) {
-        const auto& row = g.rows[r];
-        const bool delivers = g.states[static_cast<std::size_t>(entry_leaf[static_cast<std::size_t>(row.target)])].delivers;
-        // Out of home to search: from the exit or after the rest, not from a
-        // grasp or a return given up (a frozen cycle through those is a trap).
-        const AdvancedBehavior from = advanced(row.source);
-        const bool sets_out =
-            advanced(row.target) == AdvancedBehavior::Search && (from == AdvancedBehavior::ExitHome || from == AdvancedBehavior::ReturnToHive);
-        progress[r] = delivers || sets_out;
-    }
+    for (std::size_t r = 0; r < g.rows.size(); ++r) progress[r] = spec::progress_row(g, static_cast<int>(r));
 }
 
 } // namespace forager::verify

@@ -17,9 +17,10 @@
 # - peak resident memory: forager-ev3 runs 2 s at 50 Hz with a trace; qemu
 #   puts the guest at a fixed base (-B), and the resident pages of that
 #   window in /proc/PID/smaps are the program's (qemu's own are elsewhere).
-# --check: only the controller and memory figures, and exit 1 unless the
-# controller's tick is under 1% of the period and the peak resident memory
-# under 4 MiB (the goals of issue 6). The CTest test ev3.perf runs this.
+# --check: only the controller, monitor and memory figures, and exit 1 unless
+# the controller's tick is under 1% of the period, the run-time monitors'
+# under 5% (issue 26) and the peak resident memory under 4 MiB (the goals of
+# issue 6). The CTest test ev3.perf runs this.
 set -euo pipefail
 dir=$1
 captured=$2
@@ -71,13 +72,21 @@ echo "  size $(stat -c %s "$bin") bytes, stripped $(stat -c %s "$tmp/stripped") 
 # Ticks of the two runs whose difference is measured (fewer for the test).
 t1=200 t2=1200
 [ "$check" = --check ] && t1=100 t2=600
-worst=0
+worst=0 worst_monitors=0
 for chart in fixed paper; do
   a=$(instructions "$bench" $t1 --chart "$chart")
   b=$(instructions "$bench" $t2 --chart "$chart")
   n=$(per_tick "$a" $t1 "$b" $t2)
   [ "$n" -gt "$worst" ] && worst=$n
   echo "controller tick, $chart chart: $n instructions -> $(micros "$n")"
+  # The run-time monitors (docs/assurance.md): the same runs with them, minus
+  # the controller (--check: the default chart's only, for the test's time).
+  [ "$check" = --check ] && [ "$chart" != fixed ] && continue
+  am=$(instructions "$bench" $t1 --chart "$chart" --monitors)
+  bm=$(instructions "$bench" $t2 --chart "$chart" --monitors)
+  m=$(( $(per_tick "$am" $t1 "$bm" $t2) - n ))
+  [ "$m" -gt "$worst_monitors" ] && worst_monitors=$m
+  echo "run-time monitors per tick, $chart chart: $m instructions -> $(micros "$m") ($(sed -n 's/.*monitors fired \([0-9]*\) times.*/\1/p' "$tmp/stdout") violations in $t2 ticks)"
 done
 if [ "$check" != --check ]; then
   a=$(instructions "$bench" 200 --trace)
@@ -139,7 +148,9 @@ echo "peak resident memory: $peak KiB (2 s at 50 Hz with a trace; the code pages
 if [ "$check" = --check ]; then
   limit=$((period_us / 100 * mhz / cpi)) # instructions in 1% of the period
   [ "$worst" -lt "$limit" ] || fail "controller tick $worst instructions, over 1% of the period ($limit)"
+  [ "$worst_monitors" -lt $((5 * limit)) ] || fail "run-time monitors $worst_monitors instructions a tick, over 5% of the period ($((5 * limit)))"
   [ "$peak" -gt 0 ] || fail "no resident memory measured"
   [ "$peak" -lt 4096 ] || fail "peak resident memory $peak KiB, over 4 MiB"
-  echo "check: controller tick under 1% of the period ($worst < $limit instructions), resident memory under 4 MiB"
+  echo "check: controller tick under 1% of the period ($worst < $limit instructions), run-time monitors under 5%" \
+    "($worst_monitors < $((5 * limit))), resident memory under 4 MiB"
 fi

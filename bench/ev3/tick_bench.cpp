@@ -1,9 +1,12 @@
-// forager-ev3-bench TICKS [--trace] [--states] [--chart paper|fixed]: runs
-// the controller for TICKS ticks of 20 ms in a scripted world (below), with
-// no I/O, so that the instructions of N ticks minus those of
+// forager-ev3-bench TICKS [--trace] [--states] [--monitors] [--chart paper|fixed]:
+// runs the controller for TICKS ticks of 20 ms in a scripted world (below),
+// with no I/O, so that the instructions of N ticks minus those of
 // M ticks, counted by qemu (measure.sh), are the controller's alone. --trace
-// also formats each tick's trace row (into memory); --states lists how many
-// ticks each state got. Prints the wall time per tick and the heap in use.
+// also formats each tick's trace row (into memory); --monitors also runs the
+// run-time monitors (spec/monitors.hpp) on every tick, only watching (the
+// fallback never takes over), so the difference is their cost; --states lists
+// how many ticks each state got. Prints the wall time per tick, the heap in
+// use and the monitors' violations.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -13,9 +16,11 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/controller.hpp"
 #include "core/trace_csv.hpp"
+#include "spec/monitors.hpp"
 #include "statecharts/charts.hpp"
 
 namespace {
@@ -76,16 +81,18 @@ struct Script {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: forager-ev3-bench TICKS [--trace] [--states] [--chart paper|fixed]\n");
+        std::fprintf(stderr, "usage: forager-ev3-bench TICKS [--trace] [--states] [--monitors] [--chart paper|fixed]\n");
         return 2;
     }
     const long ticks = std::strtol(argv[1], nullptr, 10);
     bool trace = false;
     bool states = false;
+    bool monitors = false;
     std::string chart = "fixed";
     for (int a = 2; a < argc; ++a) {
         if (std::strcmp(argv[a], "--trace") == 0) trace = true;
         else if (std::strcmp(argv[a], "--states") == 0) states = true;
+        else if (std::strcmp(argv[a], "--monitors") == 0) monitors = true;
         else if (std::strcmp(argv[a], "--chart") == 0 && a + 1 < argc) chart = argv[++a];
         else {
             std::fprintf(stderr, "forager-ev3-bench: error: unknown argument '%s'\n", argv[a]);
@@ -93,6 +100,11 @@ int main(int argc, char** argv) {
         }
     }
     forager::Controller c(forager::make_chart(chart), forager::Params{});
+    // Made only when asked for: the figures without it are the controller's alone.
+    std::optional<forager::spec::Monitors> watch;
+    if (monitors) watch.emplace(c.chart().graph(), c.params(), forager::spec::bounds_of(c.params(), 0.02));
+    std::vector<forager::spec::Violation> fired;
+    long violations = 0;
     std::ostringstream rows;
     long moved = 0; // keeps the commands observable
     std::map<std::string, long> visits;
@@ -105,17 +117,24 @@ int main(int argc, char** argv) {
         const forager::MotorCommand m = c.tick(r, t);
         last_cmd = m;
         moved += m.left + m.right + m.gripper;
+        if (monitors) {
+            fired.clear();
+            watch->observe(t, c.predicates(), c.fired_row(), c.chart().active().leaf(), fired);
+            violations += static_cast<long>(fired.size());
+        }
         if (states) ++visits[c.state_path()];
         if (trace) {
-            forager::write_trace_row(rows, {t, std::nullopt, r, c.predicates(), c.state_path(), m});
+            forager::write_trace_row(rows, {t, std::nullopt, r, c.predicates(), c.state_path(), m, ""});
             if (rows.tellp() > 1 << 16) rows.str(""); // bounded memory, like a file
         }
     }
     const auto t1 = std::chrono::steady_clock::now();
     const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
     const struct mallinfo2 mi = mallinfo2();
-    std::printf("ticks %ld  wall %.2f us/tick  heap in use %zu bytes  final state %s  (checksum %ld)\n", ticks,
+    std::printf("ticks %ld  wall %.2f us/tick  heap in use %zu bytes  final state %s  (checksum %ld)", ticks,
                 ticks > 0 ? us / static_cast<double>(ticks) : 0.0, mi.uordblks + mi.hblkhd, c.state_path().c_str(), moved);
+    if (monitors) std::printf("  monitors fired %ld times", violations);
+    std::printf("\n");
     for (const auto& [state, n] : visits) std::printf("  %-32s %ld\n", state.c_str(), n);
     return 0;
 }

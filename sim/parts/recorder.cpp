@@ -37,6 +37,7 @@ void Recorder::on_tick(const Tick& tick, MissionResult& res) {
 
 void finish_recording(MissionResult& res, double every_s) {
     for (const auto& f : res.failures) res.recording.events.push_back({f.t, f.x, f.y, f.kind});
+    for (const auto& b : res.broken) res.recording.events.push_back({b.t, b.x, b.y, monitor_event(b.monitor)});
     if (every_s <= 0) res.recording = Recording{};
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/atomic_file.hpp"
+#include "sim/parts/assurance.hpp"
 #include "sim/parts/part.hpp"
 
 namespace forager::sim {
@@ -11,12 +12,14 @@ namespace forager::sim {
 class TraceWriter : public MissionPart {
 public:
     // Throws std::runtime_error naming the file if it cannot be written.
-    explicit TraceWriter(const std::string& path);
+    // `assurance`: the run-time monitors, whose tick runs before this one's.
+    TraceWriter(const std::string& path, const Assurance& assurance);
     void on_tick(const Tick& tick, MissionResult& res) override;
     void on_end(MissionResult& res) override;
 
 private:
     AtomicFile file_; // not open without a trace
+    const Assurance& assurance_;
 };
 
 } // namespace forager::sim

@@ -88,7 +88,7 @@ Run add_report(CLI::App& app) {
     auto* cmd = app.add_subcommand("report", "summarise sweep results per chart and scenario, beside Table 2; a seed in two files counts once, a repeat or a missing shard is named");
     struct Opts {
         std::vector<std::string> files;
-        std::string md, svg, goal;
+        std::string md, svg, goal, assurance;
         bool whole = false;
     };
     auto o = std::make_shared<Opts>();
@@ -97,6 +97,7 @@ Run add_report(CLI::App& app) {
     cmd->add_option("--svg", o->svg, "also draw time distributions and failure rates to FILE");
     cmd->add_flag("--whole", o->whole, "exit 1 unless no seed repeats and every sharded sweep has all its shards and seeds (the report and its files are written all the same, as forager check writes its report)");
     cmd->add_option("--goal", o->goal, "also write issue 15's goal table (every rate with its Wilson interval) as Markdown to FILE");
+    cmd->add_option("--assurance", o->assurance, "also write the run-time monitors' table (each assumption: missions in which it held throughout, and how they ended) as Markdown to FILE (docs/assurance.md)");
     return [cmd, o]() -> int {
         if (!cmd->parsed()) return -1;
         sim::SweepMerge merge;
@@ -104,7 +105,8 @@ Run add_report(CLI::App& app) {
         if (!o->md.empty()) write_file_atomic(o->md, sim::format_sweeps_markdown(groups));
         if (!o->svg.empty()) write_file_atomic(o->svg, sim::format_sweeps_svg(groups));
         if (!o->goal.empty()) write_file_atomic(o->goal, sim::format_goal_table(groups));
-        std::cout << sim::format_sweeps(groups);
+        if (!o->assurance.empty()) write_file_atomic(o->assurance, sim::format_assurance_markdown(groups));
+        std::cout << sim::format_sweeps(groups) << sim::format_assurance(groups);
         // Parts that do not make whole studies: said last (and with --whole in the exit status too).
         const auto problems = sim::merge_problems(merge);
         for (const auto& p : problems) std::cerr << "forager report: " << p << "\n";

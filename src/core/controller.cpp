@@ -26,6 +26,16 @@ std::string Controller::last_negotiator() const {
 
 const char* Controller::behavior() const { return behaviors_.behavior(leaf().advanced, leaf().phase); }
 
+MotorCommand Controller::switch_chart(std::unique_ptr<Chart> fallback, const Readings& r, double now_s) {
+    chart_ = std::move(fallback);
+    chart_->restart();
+    leaf_ = chart_->active().leaf();
+    last_row_ = fired_row_ = -1;
+    phase_start_s_ = now_s;
+    behaviors_.enter(leaf().advanced, leaf().phase, predicates_);
+    return behaviors_.act(leaf().advanced, leaf().phase, r, now_s, params_);
+}
+
 MotorCommand Controller::tick(const Readings& r, double now_s) {
     if (auto bad = invalid_reading(r)) throw std::invalid_argument(*bad);
     if (!started_) {

@@ -24,6 +24,11 @@ public:
     // naming the reading if one is NaN or out of range.
     MotorCommand tick(const Readings& r, double now_s);
 
+    // Hands control to `fallback` (run-time assurance, docs/assurance.md):
+    // from now on it is the chart, entered at its initial leaf at now_s, and
+    // the returned command is its leaf's for the readings of this tick.
+    MotorCommand switch_chart(std::unique_ptr<Chart> fallback, const Readings& r, double now_s);
+
     const Chart& chart() const { return *chart_; }
     const Params& params() const { return params_; }
     // "Night/Return/EdgeFollow"

@@ -86,6 +86,13 @@ struct Params {
     double homing_turn_deg = 45.0;    // ... a bearing wider than this turns in place first
     double far_lost_s = 1.5;          // FarFollow: white under the far sensor this long, the line is lost: straight on until it is met again
 
+    // Run-time assurance (docs/assurance.md): fair-return's bounded form. A way
+    // home sees the hive within this long of its first tick on the line (or
+    // homing): once round the longest line of the shipped spaces (2.4 x 1.6 m,
+    // 8 m) at half the straight speed (power 30 is 15 cm/s; the follower's
+    // gain slows one wheel), 107 s, rounded up.
+    double fair_return_s = 120.0;
+
     std::uint64_t seed = 1; // wandering and turn-direction randomness
 };
 

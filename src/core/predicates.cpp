@@ -40,7 +40,6 @@ std::optional<Pred> timer_of(Phase p) {
     }
 }
 
-namespace {
 double timer_length(Pred t, const Params& p) {
     switch (t) {
     case Pred::backoff_done: return p.backoff_s;
@@ -53,7 +52,6 @@ double timer_length(Pred t, const Params& p) {
     default: return 0; // not a timer
     }
 }
-} // namespace
 
 std::string to_string(Predicates p) {
     std::string s;

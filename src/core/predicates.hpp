@@ -59,6 +59,8 @@ std::string to_string(Predicates p);
 // leaf's own timer, and only then; the checker and its Promela export assume
 // exactly this table.
 std::optional<Pred> timer_of(Phase p);
+// How long timer t runs under p (0 for a predicate that is no timer).
+double timer_length(Pred t, const Params& p);
 // Every phase timer predicate.
 inline constexpr std::array<Pred, 7> kTimers = {Pred::backoff_done, Pred::turn_done, Pred::grip_done, Pred::rest_over,
                                                  Pred::follow_done, Pred::run_over, Pred::reverse_done};

@@ -22,10 +22,15 @@ struct TraceRow {
     Predicates predicates;
     std::string state; // active state path, e.g. "Search/AvoidEdges/Backoff"
     MotorCommand command;
+    std::string monitors; // the run-time monitors that fired on this tick, space-separated; "fallback" when the
+                          // robot switched to it (docs/assurance.md); "" for none
 };
 
 // The header line, with its newline.
 const char* trace_csv_header();
+// The header before the monitors column (traces of forager-ev3 before it),
+// which the replay still reads.
+const char* trace_csv_header_without_monitors();
 // Writes one row, with its newline.
 void write_trace_row(std::ostream& out, const TraceRow& row);
 

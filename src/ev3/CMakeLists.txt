@@ -12,9 +12,10 @@ add_library(forager_ev3 STATIC
   safety.cpp
   mono_clock.cpp
   trace_file.cpp
-  run_loop.cpp)
+  run_loop.cpp
+  watch.cpp)
 target_include_directories(forager_ev3 PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(forager_ev3 PUBLIC forager_core PRIVATE forager_options forager_warnings)
+target_link_libraries(forager_ev3 PUBLIC forager_core forager_spec forager_charts PRIVATE forager_options forager_warnings)
 
 if(CMAKE_CROSSCOMPILING)
   add_executable(forager-ev3 main.cpp)

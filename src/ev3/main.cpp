@@ -2,7 +2,9 @@
 // Exit codes: 0 the run ended (duration reached, or SIGINT/SIGTERM/SIGHUP),
 // 1 an internal error or the trace could not be written, 2 usage, config, a
 // device missing at start or a sensor mux channel that does not get its
-// sensor, 3 a device failed or vanished while running.
+// sensor, 3 a device failed or vanished while running, 4 the run ended after
+// a run-time monitor fired (docs/assurance.md: with --on-violation fallback,
+// the default, the robot stood in the fallback chart safe-stop from then on).
 // Whatever ends the run, every motor gets `command` = stop before exit.
 #include <CLI/CLI.hpp>
 #include <csignal>
@@ -23,6 +25,7 @@
 #include "ev3/safety.hpp"
 #include "ev3/sysfs.hpp"
 #include "ev3/trace_file.hpp"
+#include "ev3/watch.hpp"
 #include "options/numeric.hpp"
 #include "options/strategy.hpp"
 #include "statecharts/charts.hpp"
@@ -42,6 +45,7 @@ struct Args {
     std::uint64_t seed = 1;            // wandering and turn-direction randomness
     std::optional<ExitMode> exit_home; // leaving home; empty: backoff-turn
     LoopOptions loop;                  // rate, speedup and duration
+    OnViolation on_violation = OnViolation::fallback; // what a run-time monitor's violation does
     std::vector<std::pair<std::string, std::string>> ports; // the port flags given, in port_keys() order
 };
 
@@ -57,6 +61,8 @@ struct Setup {
 struct Outcome {
     int rc = 0;        // the exit code (see the top of this file)
     LoopStats stats;   // ticks, overruns, timings
+    long violations = 0; // ticks x run-time monitors that fired
+    bool fell_back = false; // the fallback chart took over
     std::string ended; // "duration reached" or "stopped by SIGINT"; empty after an error
     std::string error; // what failed; empty if nothing did
 };
@@ -99,9 +105,10 @@ void print_devices(const std::string& root) {
 void print_report(const LoopStats& s, const LoopOptions& o) {
     const double n = s.ticks > 0 ? static_cast<double>(s.ticks) : 1.0;
     std::printf("forager-ev3: %ld ticks in %.2f s at %g Hz, %ld overruns; tick mean %.3f ms, worst %.3f ms "
-                "(period %.3f ms); controller mean %.1f us, worst %.1f us\n",
+                "(period %.3f ms); controller mean %.1f us, worst %.1f us; monitors mean %.1f us, worst %.1f us\n",
                 s.ticks, s.last_t, o.rate_hz, s.overruns, 1e3 * s.tick_total_s / n, 1e3 * s.tick_worst_s,
-                1e3 / (o.rate_hz * o.speedup), 1e6 * s.control_total_s / n, 1e6 * s.control_worst_s);
+                1e3 / (o.rate_hz * o.speedup), 1e6 * s.control_total_s / n, 1e6 * s.control_worst_s,
+                1e6 * s.monitor_total_s / n, 1e6 * s.monitor_worst_s);
     std::fflush(stdout);
 }
 
@@ -126,6 +133,12 @@ void add_options(CLI::App& app, Args& a, std::map<std::string, std::string>& por
     app.add_option("--speedup", a.loop.speedup, "run the controller's clock this many times faster (tests only)")
         ->check(options::number_in({0.0, 1000.0, true}))
         ->capture_default_str();
+    app.add_option("--on-violation", a.on_violation,
+                   "what a run-time monitor's violation does: fallback (switch to the checked chart safe-stop: motors "
+                   "off for good) or log (say it on stderr and in the trace only); docs/assurance.md")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, OnViolation>{{"fallback", OnViolation::fallback},
+                                                                               {"log", OnViolation::log}}))
+        ->default_str("fallback");
     app.add_option("--seed", a.seed, "wandering and turn-direction randomness")->check(options::seed())->capture_default_str();
     app.add_option("--sysfs-root", a.root, "where ev3dev's sysfs classes are")->capture_default_str();
     app.add_option("--config", a.config, "port settings, 'key = value' lines (keys as the port flags)");
@@ -190,8 +203,12 @@ Outcome run(Setup& s, const Args& a) {
                     a.loop.rate_hz, s.brick.left.dev.port.c_str(), s.brick.right.dev.port.c_str(),
                     s.brick.gripper.dev.port.c_str());
         std::fflush(stdout);
-        const LoopEnd end = run_loop(s.brick, controller, s.trace.active() ? &s.trace : nullptr, a.loop, out.stats);
+        Watch watch(controller, 1.0 / a.loop.rate_hz, a.on_violation);
+        const LoopEnd end = run_loop(s.brick, controller, &watch, s.trace.active() ? &s.trace : nullptr, a.loop, out.stats);
         out.ended = end == LoopEnd::duration ? "duration reached" : std::string("stopped by ") + signal_name(stop_signal());
+        out.violations = watch.violations();
+        out.fell_back = watch.fell_back();
+        if (out.violations > 0) out.rc = 4;
     } catch (const SetupError& e) {
         out.error = e.what();
         out.rc = 2;
@@ -221,6 +238,9 @@ int finish(Setup& s, const Outcome& out, const LoopOptions& loop) {
         }
     }
     if (out.stats.ticks > 0 || rc == 0) print_report(out.stats, loop);
+    if (out.violations > 0)
+        std::printf("forager-ev3: run-time monitors fired %ld times%s\n", out.violations,
+                    out.fell_back ? "; the fallback chart safe-stop took over" : "");
     if (!out.ended.empty()) std::printf("forager-ev3: %s; motors stopped\n", out.ended.c_str());
     return rc;
 }

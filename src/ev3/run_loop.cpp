@@ -8,8 +8,9 @@
 
 namespace forager::ev3 {
 
-LoopEnd run_loop(const Brick& brick, Controller& controller, TraceFile* trace, const LoopOptions& opt,
+LoopEnd run_loop(const Brick& brick, Controller& controller, Watch* watch, TraceFile* trace, const LoopOptions& opt,
                  LoopStats& stats) {
+    std::string monitors; // the monitors that fired on the tick
     const double period = 1.0 / (opt.rate_hz * opt.speedup); // wall seconds
     const double start = mono_now();
     double slot = 0; // index of the tick now due
@@ -21,10 +22,12 @@ LoopEnd run_loop(const Brick& brick, Controller& controller, TraceFile* trace, c
 
         const Readings r = read_brick(brick);
         const double c0 = mono_now();
-        const MotorCommand cmd = controller.tick(r, t);
+        const MotorCommand planned = controller.tick(r, t);
         const double c1 = mono_now();
+        const MotorCommand cmd = watch ? watch->check(controller, r, t, planned, monitors) : planned;
+        const double m1 = mono_now();
         drive_brick(brick, cmd);
-        if (trace) append_trace(*trace, {t, std::nullopt, r, controller.predicates(), controller.state_path(), cmd});
+        if (trace) append_trace(*trace, {t, std::nullopt, r, controller.predicates(), controller.state_path(), cmd, monitors});
         const double w1 = mono_now();
 
         ++stats.ticks;
@@ -33,6 +36,8 @@ LoopEnd run_loop(const Brick& brick, Controller& controller, TraceFile* trace, c
         stats.control_total_s += c1 - c0;
         if (w1 - w0 > stats.tick_worst_s) stats.tick_worst_s = w1 - w0;
         if (c1 - c0 > stats.control_worst_s) stats.control_worst_s = c1 - c0;
+        stats.monitor_total_s += m1 - c1;
+        if (m1 - c1 > stats.monitor_worst_s) stats.monitor_worst_s = m1 - c1;
 
         slot += 1;
         if (w1 > start + slot * period) {

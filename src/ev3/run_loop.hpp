@@ -4,6 +4,7 @@
 #include "core/controller.hpp"
 #include "ev3/brick.hpp"
 #include "ev3/trace_file.hpp"
+#include "ev3/watch.hpp"
 
 namespace forager::ev3 {
 
@@ -23,6 +24,7 @@ struct LoopStats {
     double last_t = 0.0;                              // controller time of the last tick
     double tick_total_s = 0.0, tick_worst_s = 0.0;    // wall time: read + control + write + trace
     double control_total_s = 0.0, control_worst_s = 0.0; // Controller::tick alone
+    double monitor_total_s = 0.0, monitor_worst_s = 0.0; // the run-time monitors alone (Watch::check)
 };
 
 enum class LoopEnd { duration, signal };
@@ -30,7 +32,8 @@ enum class LoopEnd { duration, signal };
 // Runs until the duration is reached or a stop signal arrives. Throws what
 // the brick, the controller or the trace throw; `stats` holds the ticks run
 // up to then either way. Does not stop the motors: the caller always does.
-LoopEnd run_loop(const Brick& brick, Controller& controller, TraceFile* trace, const LoopOptions& opt,
+// `watch` (nullptr: none) checks every tick and may switch to the fallback.
+LoopEnd run_loop(const Brick& brick, Controller& controller, Watch* watch, TraceFile* trace, const LoopOptions& opt,
                  LoopStats& stats);
 
 } // namespace forager::ev3

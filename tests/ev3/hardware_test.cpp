@@ -553,10 +553,10 @@ TEST_F(Ev3Tree, TraceIsRenamedWholeOrRemoved) {
     open_trace(t, path);
     EXPECT_TRUE(fs::exists(path + ".tmp"));
     EXPECT_FALSE(fs::exists(path));
-    append_trace(t, {0.5, std::nullopt, Readings{}, Predicates{}, "Search/Wander", {30, 40, 0}});
+    append_trace(t, {0.5, std::nullopt, Readings{}, Predicates{}, "Search/Wander", {30, 40, 0}, ""});
     finish_trace(t);
     EXPECT_FALSE(fs::exists(path + ".tmp"));
-    EXPECT_EQ(slurp(path), std::string(trace_csv_header()) + "0.500,,,,75.00,10.00,255.00,0,8000.0,-,Search/Wander,30,40,0\n");
+    EXPECT_EQ(slurp(path), std::string(trace_csv_header()) + "0.500,,,,75.00,10.00,255.00,0,8000.0,-,Search/Wander,30,40,0,\n");
     TraceFile bad;
     try {
         open_trace(bad, (root / "no/such/run.csv").string());
@@ -587,7 +587,7 @@ TEST_F(Ev3Tree, ARowThatCannotBeWrittenEndsTheTrace) {
     std::string error;
     for (int i = 0; i < 100000 && error.empty(); ++i) {
         try {
-            append_trace(t, {0.02 * i, std::nullopt, Readings{}, Predicates{}, "Search/Wander", {30, 40, 0}});
+            append_trace(t, {0.02 * i, std::nullopt, Readings{}, Predicates{}, "Search/Wander", {30, 40, 0}, ""});
         } catch (const std::runtime_error& e) {
             error = e.what();
         }
@@ -612,7 +612,7 @@ TEST_F(Ev3Tree, LoopTicksAtItsRateAndTracesEveryTick) {
     o.speedup = 2;      // 1 s of controller time in 0.5 s
     o.duration_s = 1.0; // ticks due at 0, 0.02, ... 0.98
     LoopStats s;
-    EXPECT_EQ(run_loop(b, c, &t, o, s), LoopEnd::duration);
+    EXPECT_EQ(run_loop(b, c, nullptr, &t, o, s), LoopEnd::duration);
     finish_trace(t);
     // Real time: a loaded machine may skip slots (an overrun), never add ticks.
     EXPECT_LE(s.ticks, 50);

@@ -90,7 +90,7 @@ grep -Eq "[0-9]+ ticks in .* [0-9]+ overruns" "$tmp/out" || fail "no tick/overru
 trace=$tmp/run.csv
 [ -f "$trace" ] || fail "no trace written"
 [ ! -e "$trace.tmp" ] || fail "trace left as .tmp"
-head -n 1 "$trace" | grep -qx 't,x,y,heading,floor_light,gripper_light,ultrasonic_cm,touch,battery_mv,predicates,state,left,right,gripper' ||
+head -n 1 "$trace" | grep -qx 't,x,y,heading,floor_light,gripper_light,ultrasonic_cm,touch,battery_mv,predicates,state,left,right,gripper,monitors' ||
   fail "trace header: $(head -n 1 "$trace")"
 awk -F, 'NR > 1 && ($2 != "" || $3 != "" || $4 != "") { exit 1 }' "$trace" || fail "trace has a pose"
 awk -F, 'NR > 1 && $11 ~ /^Search\/(Wander|Outward)$/ && !($12 > 0 && $13 > 0) { exit 1 }' "$trace" ||

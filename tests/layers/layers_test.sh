@@ -16,7 +16,7 @@ stats           stats
 statecharts     core statecharts
 spec            core spec
 verify          core spec verify
-sim             core statecharts stats sim
+sim             core statecharts stats spec sim
 falsify         core statecharts spec verify sim falsify
 smc             core statecharts stats spec sim falsify smc
 src/cli         core options statecharts spec verify stats sim falsify smc cli
