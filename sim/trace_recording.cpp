@@ -1,5 +1,6 @@
 #include "sim/trace_recording.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -84,24 +85,26 @@ Recording recording_from_trace(const std::string& csv_path, Chart& chart) {
             throw std::runtime_error(where + e.what());
         }
         // The chart fed this tick's predicates must land where the trace did
-        // (until the brick switched to its fallback, whose state it records).
+        // (until the brick switched to its fallback, whose state it records
+        // from the tick it switched on).
+        std::vector<std::string> monitors;
+        if (columns == 15) {
+            std::stringstream names(c[14]);
+            for (std::string name; names >> name;) monitors.push_back(name);
+        }
+        fallen_back = fallen_back || std::find(monitors.begin(), monitors.end(), "fallback") != monitors.end();
         if (!fallen_back) {
             const int row = chart.step(f.predicates);
             f.fired = row >= 0;
             f.row = row >= 0 ? row : (rec.frames.empty() ? -1 : rec.frames.back().row);
         } else {
-            f.row = rec.frames.back().row;
+            f.row = rec.frames.empty() ? -1 : rec.frames.back().row;
         }
         if (!fallen_back && chart.active_path() != c[10])
             throw std::runtime_error(where + "chart '" + chart.graph().name + "' reaches " + chart.active_path() + ", the trace has " +
                                      c[10] + " (recorded with another chart? try --chart)");
-        if (columns == 15) {
-            std::stringstream names(c[14]);
-            for (std::string name; names >> name;) {
-                if (name == "fallback") fallen_back = true;
-                rec.events.push_back({f.t, f.x, f.y, name == "fallback" ? std::string("fallback") : monitor_event(name)});
-            }
-        }
+        for (const auto& name : monitors)
+            rec.events.push_back({f.t, f.x, f.y, name == "fallback" ? name : monitor_event(name)});
         f.state = rec.state_index(c[10]);
         rec.frames.push_back(f);
     }

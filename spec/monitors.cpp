@@ -115,7 +115,7 @@ void Monitors::per_tick(const Step& s, std::vector<Violation>& out) const {
     }
 }
 
-void Monitors::bounded(const Step& s, double t, std::vector<Violation>& out) {
+void Monitors::bounded(const Step& s, const Env& next, double t, std::vector<Violation>& out) {
     const Phase before = s.phase_before();
     // fair-timers: the leaf's timer and the work clock.
     if (const auto timer = timer_of(before); timer && !s.v[*timer] && !timer_reported_ &&
@@ -146,24 +146,26 @@ void Monitors::bounded(const Step& s, double t, std::vector<Violation>& out) {
     }
     // frozen-world: livelock's trap, seen. Transitions fire on consecutive
     // ticks, none of them progress, the sensors as on the tick before, the
-    // battery fine and work time not over, and one of them enters a leaf the
-    // chain has been in: the chart is deterministic, so in a world that stays
-    // frozen it goes round that cycle forever.
+    // battery fine and work time not over, and one of them enters a
+    // configuration (leaf and environment, the checker's node) the chain has
+    // been in: the chart is deterministic, so in a world that stays frozen it
+    // goes round that cycle forever.
     const std::uint16_t sensors = sensors_of(s.v);
     const bool chains = s.row >= 0 && !progress_row(g_, s.row) && !s.v[Pred::batt_low] && !s.v[Pred::work_over];
+    const Node to{s.after, next.bits()};
     if (!chains) {
         chain_.clear();
     } else {
-        if (chain_.empty() || sensors != chain_sensors_) chain_ = {s.before};
+        if (chain_.empty() || sensors != chain_sensors_) chain_ = {{s.before, env_.bits()}};
         chain_sensors_ = sensors;
-        if (std::find(chain_.begin(), chain_.end(), s.after) != chain_.end()) {
+        if (std::find(chain_.begin(), chain_.end(), to) != chain_.end()) {
             fire(frozen_, "back in " + path(g_, s.after) + " after " + std::to_string(chain_.size()) +
                               " transitions on consecutive ticks under unchanged {" + to_string(Predicates{sensors}) + "}: " +
                               step_words(s),
                  out);
-            chain_ = {s.after};
+            chain_ = {to};
         } else {
-            chain_.push_back(s.after);
+            chain_.push_back(to);
         }
     }
 }
@@ -176,7 +178,7 @@ void Monitors::observe(double t, Predicates v, int row, int after, std::vector<V
                               g_.states[static_cast<std::size_t>(after)].phase, v, row >= 0);
     const Step s{g_, leaf_, after, v, row, next.holding};
     per_tick(s, out);
-    bounded(s, t, out);
+    bounded(s, next, t, out);
     if (row >= 0) {
         if (s.phase_before() == Phase::Rest && s.phase_after() != Phase::Rest) {
             work_start_t_ = t;

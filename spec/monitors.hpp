@@ -75,7 +75,7 @@ private:
         ResolvedRequirement resolved;
     };
     void per_tick(const Step& s, std::vector<Violation>& out) const;
-    void bounded(const Step& s, double t, std::vector<Violation>& out);
+    void bounded(const Step& s, const Env& next, double t, std::vector<Violation>& out);
     void fire(std::size_t monitor, std::string what, std::vector<Violation>& out) const;
 
     const ChartGraph& g_;
@@ -96,7 +96,14 @@ private:
     bool timer_reported_ = false, work_reported_ = false;
     double return_since_ = -1;    // the way home's first tick on the line or homing; -1: not on one
     bool return_reported_ = false;
-    std::vector<int> chain_;          // frozen-world: the leaves of the transitions fired on consecutive ticks ...
+    // frozen-world: the configurations (leaf, environment bits) of the
+    // transitions fired on consecutive ticks ...
+    struct Node {
+        int leaf;
+        std::uint8_t env;
+        bool operator==(const Node& o) const { return leaf == o.leaf && env == o.env; }
+    };
+    std::vector<Node> chain_;
     std::uint16_t chain_sensors_ = 0; // ... under these sensors
 };
 

@@ -181,11 +181,17 @@ TEST(BoundedMonitors, FrozenWorldFiresOnThePapersBackoffRestartedTickAfterTick) 
     EXPECT_EQ(names, (std::set<std::string>{"frozen-world", "inv.no-backoff-restart-by-edge"}));
 }
 
-TEST(BoundedMonitors, FrozenWorldQuietOnFixedUnderTheSameEdge) {
-    ChartRun r("fixed");
-    r.tick({});
-    r.hold(with({Pred::edge}), 10);
-    EXPECT_EQ(r.first("frozen-world"), nullptr);
+// fixed under a line or a bumper that stays: its maneuvers wait out their
+// timers (Reverse, then a Turn a press sends back to Reverse), so no cycle
+// fires on consecutive ticks: not a trap, and quiet.
+TEST(BoundedMonitors, FrozenWorldQuietOnFixedUnderAnEdgeOrAPressThatStays) {
+    for (const Pred held : {Pred::edge, Pred::touch}) {
+        ChartRun r("fixed");
+        r.tick({});
+        r.hold(with({Pred::at_home}), 2); // out of home first
+        r.hold(with({held}), 10);
+        EXPECT_EQ(r.first("frozen-world"), nullptr) << pred_name(held) << ": " << r.first("frozen-world")->what;
+    }
 }
 
 // Each per-tick assumption, on the first explored configuration (BFS order)
