@@ -71,6 +71,7 @@ nlohmann::json sweep_record(const SweepOptions& opt, std::uint64_t seed) {
     mo.chart = opt.chart;
     mo.duration_s = opt.duration_s > 0 ? opt.duration_s : sc.duration_s;
     mo.faults = opt.faults;
+    if (!opt.trace_dir.empty()) mo.trace_csv = opt.trace_dir + "/" + std::to_string(seed) + ".csv";
     if (!opt.space.empty() && !opt.faults.any()) mo.faults = sc.faults; // the point's own, unless the command line says
     nlohmann::json j = report_json(run_mission(sc.arena, sc.params, sc.robot, mo));
     j["scenario"] = opt.space.empty() ? opt.scenario : opt.space; // a space's missions group under its file

@@ -26,6 +26,7 @@ struct SweepOptions {
     std::optional<WanderMode> wander; // overrides the scenario's (the paper's two wandering strategies or forager's three)
     std::optional<ExitMode> exit_home; // likewise
     std::string out;                      // JSON lines, appended
+    std::string trace_dir;                // non-empty: each mission's CSV trace as TRACE_DIR/SEED.csv (an existing folder)
 };
 
 struct SweepProgress {

@@ -34,6 +34,14 @@ target_include_directories(forager_spec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(forager_spec_tests PRIVATE forager_mutants forager_verify forager_charts forager_spec GTest::gtest_main forager_warnings)
 gtest_discover_tests(forager_spec_tests DISCOVERY_TIMEOUT 60)
 
+# forager report's run-time monitor table against a recount from 400 missions'
+# traces (tests/sim/assurance_report_test.cpp, about 30 s): labelled
+# assurance-real and left out of the sanitizer run, as smc-real is; the
+# monitors' code runs there through forager_spec_tests and the simulator's.
+add_executable(forager_assurance_tests sim/assurance_report_test.cpp)
+target_link_libraries(forager_assurance_tests PRIVATE forager_sim GTest::gtest_main forager_warnings)
+gtest_discover_tests(forager_assurance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS assurance-real TIMEOUT 600)
+
 # forager mutate: the operators and equivalence everywhere; the whole run on
 # fixed (about 20 s on two cores in a Release build) in Release builds only.
 add_executable(forager_mutate_tests mutate_test.cpp)

@@ -1,4 +1,4 @@
-// The requirements table (verify/requirements.cpp) and the expression reader
+// The requirements table (spec/requirements.cpp) and the expression reader
 // it and `forager mutate` share (spec/bool_expr.hpp).
 #include <gtest/gtest.h>
 

@@ -88,7 +88,7 @@ void Writer::declarations() {
     o << "byte leaf, before;\nshort fired;\n"
       << "/* what the last tick did, for the ltl formulas */\n"
       << "bool s_fair, s_time, s_hive_line, homing, dl_hold, l1_hold, l2_hold, fair_tick;\nbyte fc;\n"
-      << "#ifdef CHECK_REQUIREMENTS\n/* per requirement: the last tick broke it (verify/requirements.cpp) */\nbool";
+      << "#ifdef CHECK_REQUIREMENTS\n/* per requirement: the last tick broke it (spec/requirements.cpp) */\nbool";
     for (std::size_t k = 0; k < requirements().size(); ++k) o << (k ? ", " : " ") << requirement_flag(requirements()[k].id);
     o << ";\n#endif\n\n";
 }

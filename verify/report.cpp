@@ -42,7 +42,7 @@ std::string format_report(const Report& r, const ChartGraph& g, int traces) {
         o << "  " << name << " " << (c.holds() ? "holds" : "VIOLATED (" + std::to_string(c.findings.size()) + ")")
           << "   " << c.title << "\n";
     }
-    o << "requirements (the paper's rules and forager's changes, verify/requirements.cpp):\n";
+    o << "requirements (the paper's rules and forager's changes, spec/requirements.cpp):\n";
     for (const auto& q : r.requirements) {
         std::string name = q.req->id;
         name.resize(32, '.');

@@ -57,6 +57,8 @@ Run add_sweep(CLI::App& app) {
     options::add_wander_option(*cmd, o->wander);
     options::add_exit_home_option(*cmd, o->exit_home);
     cmd->add_option("--out", o->out, "JSON-lines file; seeds already in it are skipped")->required();
+    cmd->add_option("--trace-dir", o->trace_dir, "also write each mission's CSV trace as DIR/SEED.csv (forager replay reads them)")
+        ->check(CLI::ExistingDirectory);
     return [cmd, o, chart]() -> int {
         if (!cmd->parsed()) return -1;
         if (cmd->count("--jobs") == 0) o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

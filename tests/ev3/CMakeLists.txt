@@ -28,8 +28,16 @@ endif()
 foreach(test run signals unplug missing mux usage package perf sim_in_loop assurance)
   add_test(NAME ev3.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh ${FORAGER_EV3_DIR} ${FORAGER_EV3_CAPTURED} ${PROJECT_BINARY_DIR})
-  set_tests_properties(ev3.${test} PROPERTIES ${ev3_skip} TIMEOUT 120 LABELS ev3)
+  set_tests_properties(ev3.${test} PROPERTIES ${ev3_skip} TIMEOUT 120 LABELS "ev3;ev3-arm")
 endforeach()
+# The ARM program is cross-built without sanitizers (cmake/ev3-cross.cmake),
+# the same in every build folder: the sanitizer run (CMakePresets.json) leaves
+# out the tests of it alone (label ev3-arm) and keeps sim_in_loop, whose
+# simulator side is the host's, sanitized.
+set_tests_properties(ev3.sim_in_loop PROPERTIES LABELS ev3)
+# ev3.assurance paces the fake tree's changes against the program's clock at
+# up to 30x: alone, as ev3.run is.
+set_tests_properties(ev3.assurance PROPERTIES RUN_SERIAL TRUE)
 # Wall-clock timing: ev3.run waits out 0.5 s with the robot stopped and reads
 # the time it spanned; in sim_in_loop the simulator keeps pace with forager-ev3
 # at 4x real time. A second CTest job beside them would steal that time.

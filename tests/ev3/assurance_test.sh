@@ -45,7 +45,7 @@ after_fallback_stopped() {
 
 # --- 1. the object lost on the way home ---
 fake_sysfs "$captured" "$sys" new
-ev3_start --sysfs-root "$sys" --speedup 4 --duration 40 --trace "$tmp/lost.csv"
+ev3_start --sysfs-root "$sys" --speedup 8 --duration 24 --trace "$tmp/lost.csv"
 grasp_and_head_home
 gripper_light 10
 wait_for 10 "the switch to the fallback named on stderr" said "switching to the fallback chart safe-stop"
@@ -69,7 +69,7 @@ echo "ok: object lost on the way home: object-kept, the fallback, the wheels sto
 
 # ... and with --on-violation log: named, no switch, the robot drives on.
 fake_sysfs "$captured" "$sys" new
-ev3_start --sysfs-root "$sys" --speedup 4 --duration 40 --on-violation log --trace "$tmp/log.csv"
+ev3_start --sysfs-root "$sys" --speedup 8 --duration 60 --on-violation log --trace "$tmp/log.csv"
 grasp_and_head_home
 gripper_light 10
 wait_for 10 "object-kept named on stderr" said "monitor object-kept"
@@ -84,7 +84,7 @@ echo "ok: --on-violation log: object-kept named, no switch, exit 4"
 
 # --- 2. the hive never appears ---
 fake_sysfs "$captured" "$sys" new
-ev3_start --sysfs-root "$sys" --speedup 20 --duration 300 --trace "$tmp/nohive.csv"
+ev3_start --sysfs-root "$sys" --speedup 30 --duration 140 --trace "$tmp/nohive.csv"
 grasp_and_head_home
 wait_for 60 "fair-return's switch to the fallback" said "switching to the fallback chart safe-stop"
 wait_for 10 "the wheels stopped by the fallback" stopped_wheels
@@ -93,7 +93,7 @@ ev3_wait
 said "monitor fair-return (assumption) at" || fail "stderr does not name fair-return"
 [ "$(grep -c '^forager-ev3: monitor ' "$tmp/err")" -eq 1 ] || fail "other monitors fired too: $(grep monitor "$tmp/err")"
 # When: fair_return_s after the way home's first tick (Return/Homing): the first tick past it, which
-# overruns (a loaded machine, 20x speed-up under qemu) may delay by a few seconds of controller time.
+# overruns (a loaded machine, 30x speed-up under qemu) may delay by a few seconds of controller time.
 awk -F, 'NR > 1 && !t0 && $11 ~ /^Return\// { t0 = $1 }
          NR > 1 && $15 ~ /fair-return/ { d = $1 - t0; exit !(d > 120 && d < 125) }' "$tmp/nohive.csv" ||
   fail "fair-return did not fire 120 s after the way home began: $(awk -F, 'NR > 1 && ($11 ~ /^Return\// || $15 != "")' "$tmp/nohive.csv" | sed -n "1p;\$p" | tr "\n" " ")"
@@ -103,7 +103,7 @@ echo "ok: no hive on the way home: fair-return after 120 s, the fallback, exit 4
 
 # --- 3. a clean run ---
 fake_sysfs "$captured" "$sys" new
-ev3_start --sysfs-root "$sys" --speedup 4 --duration 30 --trace "$tmp/clean.csv"
+ev3_start --sysfs-root "$sys" --speedup 8 --duration 14 --trace "$tmp/clean.csv"
 wait_for 20 "both wheels in run-direct" running
 leave_home
 put "$(touch_sensor "$sys")/value0" 1
