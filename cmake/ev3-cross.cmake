@@ -15,8 +15,19 @@ if(FORAGER_REQUIRE_EV3 AND NOT (FORAGER_ARMEL_CXX AND FORAGER_QEMU_ARM))
     "'${FORAGER_QEMU_ARM}'. ./setup.sh installs both; -DFORAGER_REQUIRE_EV3=OFF builds without the "
     "brick's program and skips its tests.")
 endif()
+# FORAGER_EV3_FROM: the folder of a cross sub-build made already (another
+# build folder's ev3/): the tests run its forager-ev3 instead of building the
+# same program again. The ARM program is built without this build's flags
+# (no sanitizers), so it is the same program: .ci/run's sanitizer build uses
+# the release build's.
+set(FORAGER_EV3_FROM "" CACHE PATH "use the forager-ev3 cross-built in this folder instead of building it again")
 set(FORAGER_EV3_DIR ${PROJECT_BINARY_DIR}/ev3)
-if(FORAGER_ARMEL_CXX)
+if(FORAGER_EV3_FROM)
+  if(NOT EXISTS ${FORAGER_EV3_FROM}/forager-ev3)
+    message(FATAL_ERROR "FORAGER_EV3_FROM=${FORAGER_EV3_FROM}: no forager-ev3 there (build that folder's ev3 sub-build first)")
+  endif()
+  set(FORAGER_EV3_DIR ${FORAGER_EV3_FROM})
+elseif(FORAGER_ARMEL_CXX)
   include(ExternalProject)
   ExternalProject_Add(forager_ev3_cross
     SOURCE_DIR ${PROJECT_SOURCE_DIR}

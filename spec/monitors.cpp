@@ -73,7 +73,7 @@ Monitors::Monitors(const ChartGraph& g, const Params& p, const Bounds& b)
     object_kept_ = bounded_form("object-kept", "while an object is held (grasped, seen, not yet released) the gripper light "
                                                "sees it on every tick, except while the gripper opens (Release)");
     frozen_ = bounded_form("frozen-world", "no cycle of transitions that make no progress fires on consecutive ticks "
-                                               "(a leaf entered again) while " + sensor_names(", ", " and ") +
+                                               "(a configuration, leaf and environment, entered again) while " + sensor_names(", ", " and ") +
                                                " stay as they were, the battery fine and work time not over");
 }
 

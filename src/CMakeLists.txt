@@ -36,6 +36,7 @@ add_executable(forager
   cli/cmd_check.cpp
   cli/cmd_mutate.cpp
   cli/cmd_requirements.cpp
+  cli/cmd_monitors.cpp
   cli/cmd_sim.cpp
   cli/cmd_sweep.cpp
   cli/cmd_falsify.cpp

@@ -91,6 +91,7 @@ gtest_discover_tests(forager_spin_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Varian
 # The command line as a user meets it: exit codes and one-line errors.
 add_test(NAME ev3.build_description COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ev3/build_description_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:forager>)
+add_test(NAME cli.monitors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/monitors_test.sh $<TARGET_FILE:forager>)
 add_test(NAME cli.requirements_doc
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/requirements_doc_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR}/docs/verification.md)
 add_test(NAME cli.sim_space COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_space_test.sh $<TARGET_FILE:forager> ${PROJECT_SOURCE_DIR})

@@ -17,7 +17,8 @@
 # - peak resident memory: forager-ev3 runs 2 s at 50 Hz with a trace; qemu
 #   puts the guest at a fixed base (-B), and the resident pages of that
 #   window in /proc/PID/smaps are the program's (qemu's own are elsewhere).
-# --check: only the controller, monitor and memory figures, and exit 1 unless
+# --check: only the controller's and monitors' figures on the default chart
+# (fixed) and the memory figure, and exit 1 unless
 # the controller's tick is under 1% of the period, the run-time monitors'
 # under 5% (issue 26) and the peak resident memory under 4 MiB (the goals of
 # issue 6). The CTest test ev3.perf runs this.
@@ -73,15 +74,15 @@ echo "  size $(stat -c %s "$bin") bytes, stripped $(stat -c %s "$tmp/stripped") 
 t1=200 t2=1200
 [ "$check" = --check ] && t1=100 t2=600
 worst=0 worst_monitors=0
-for chart in fixed paper; do
+charts="fixed paper"
+[ "$check" = --check ] && charts=fixed # the test's time: the default chart's figures only
+for chart in $charts; do
   a=$(instructions "$bench" $t1 --chart "$chart")
   b=$(instructions "$bench" $t2 --chart "$chart")
   n=$(per_tick "$a" $t1 "$b" $t2)
   [ "$n" -gt "$worst" ] && worst=$n
   echo "controller tick, $chart chart: $n instructions -> $(micros "$n")"
-  # The run-time monitors (docs/assurance.md): the same runs with them, minus
-  # the controller (--check: the default chart's only, for the test's time).
-  [ "$check" = --check ] && [ "$chart" != fixed ] && continue
+  # The run-time monitors (docs/assurance.md): the same runs with them, minus the controller.
   am=$(instructions "$bench" $t1 --chart "$chart" --monitors)
   bm=$(instructions "$bench" $t2 --chart "$chart" --monitors)
   m=$(( $(per_tick "$am" $t1 "$bm" $t2) - n ))

@@ -48,6 +48,7 @@ Run add_export(CLI::App& app);
 Run add_check(CLI::App& app);
 Run add_mutate(CLI::App& app);
 Run add_requirements(CLI::App& app);
+Run add_monitors(CLI::App& app);
 Run add_sim(CLI::App& app);
 Run add_sweep(CLI::App& app);
 Run add_replay(CLI::App& app);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
         forager::cli::add_check(app),
         forager::cli::add_mutate(app),
         forager::cli::add_requirements(app),
+        forager::cli::add_monitors(app),
         forager::cli::add_sim(app),
         forager::cli::add_sweep(app),
         forager::cli::add_replay(app),

@@ -205,6 +205,7 @@ TEST(BoundedMonitors, EachPerTickAssumptionFiresAloneAtTheTickThatBreaksIt) {
     auto chart = make_chart("fixed");
     const verify::ChartFacts facts(chart->graph());
     const verify::Graph g = verify::explore(*chart, facts);
+    const Monitors pristine(facts.g, params, spec::Bounds{}); // copied per try: its tables are made once
     for (const auto& a : spec::assumptions()) {
         if (!a.broken) continue;
         SCOPED_TRACE(a.name);
@@ -218,7 +219,7 @@ TEST(BoundedMonitors, EachPerTickAssumptionFiresAloneAtTheTickThatBreaksIt) {
                 verify::Trace t = verify::path_to(g, static_cast<int>(n));
                 auto run = chart->clone();
                 run->restart();
-                Monitors m(facts.g, params, spec::Bounds{});
+                Monitors m = pristine;
                 std::vector<Violation> out;
                 for (std::size_t i = 0; i < t.steps.size(); ++i) {
                     const int row = run->step(t.steps[i].v);

@@ -157,10 +157,11 @@ TEST(Monitors, CounterexamplesFireTheirMonitorAtTheirLastStep) {
     for (const auto& subject : subjects()) {
         SCOPED_TRACE(subject.name);
         const verify::Report report = verify::check_chart(*subject.chart);
+        const Monitors pristine(subject.chart->graph(), params, spec::Bounds{}); // copied per replay
         auto replay = [&](const std::string& monitor, const verify::Trace& t) {
             auto chart = subject.chart->clone();
             chart->restart();
-            Monitors m(chart->graph(), params, spec::Bounds{});
+            Monitors m = pristine;
             const std::size_t id = m.index_of(monitor);
             std::vector<Violation> out;
             for (std::size_t i = 0; i < t.steps.size(); ++i) {
