@@ -43,7 +43,7 @@ struct Violation {
 // The bounds of the liveness assumptions' run-time forms.
 struct Bounds {
     double tick_s = 0.02;         // the control period: a timer elapses by its length plus one tick
-    double fair_return_s = 120.0; // Params::fair_return_s
+    double fair_return_s = Params{}.fair_return_s; // the one default, Params'; bounds_of takes a run's own
 };
 Bounds bounds_of(const Params& p, double tick_s);
 
@@ -67,7 +67,6 @@ public:
     const std::vector<MonitorInfo>& list() const { return list_; }
     // The index in list() of the monitor named `name`; throws std::out_of_range.
     std::size_t index_of(const std::string& name) const;
-    const ChartGraph& graph() const { return g_; }
 
 private:
     struct Req {
