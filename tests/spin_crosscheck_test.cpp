@@ -215,7 +215,7 @@ std::vector<std::string> broken_variants() {
 // The shipped charts: "fixed", or "fixed:edge-follow" for the chart with the
 // paper's first exit strategy.
 class SpinAgrees : public ::testing::TestWithParam<std::string> {};
-INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed", "fixed:edge-follow"), test_name);
+INSTANTIATE_TEST_SUITE_P(Charts, SpinAgrees, ::testing::Values("paper", "fixed", "fixed:edge-follow", "safe-stop"), test_name);
 
 TEST_P(SpinAgrees, OnEveryCheck) {
     const std::string& chart = GetParam();

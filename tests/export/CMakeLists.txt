@@ -33,6 +33,10 @@ foreach(chart paper fixed fixed-v1)
     set_tests_properties(export.scxml_vs_msm.${chart}.${exit} PROPERTIES TIMEOUT 900 LABELS qt)
   endforeach()
 endforeach()
+# The run-time fallback (docs/assurance.md): one leaf, no row; Qt SCXML must stay in it as MSM does.
+add_test(NAME export.scxml_vs_msm.safe-stop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scxml_vs_msm_test.sh $<TARGET_FILE:forager> "${scxml_runner}" safe-stop backoff-turn 200)
+set_tests_properties(export.scxml_vs_msm.safe-stop PROPERTIES TIMEOUT 300 LABELS qt)
 # Shown to fail: the export with rows in table order, or with self-loops that stay put.
 foreach(mutant table_order targetless_self_loops)
   add_test(NAME export.scxml_vs_msm.mutant.${mutant}
